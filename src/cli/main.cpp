@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   dem2d::cli::add_bench(app);
   dem2d::cli::add_prepare(app);
   dem2d::cli::add_plot(app);
+  dem2d::cli::add_reproduce(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

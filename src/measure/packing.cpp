@@ -79,6 +79,27 @@ double unbalanced_force_ratio(const Grains& g, const std::vector<ContactRecord>&
   return grain_mean > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
+double unbalanced_force_ratio_loaded(const Grains& g, const std::vector<ContactRecord>& contacts) {
+  std::vector<char> touched(g.size(), 0);
+  for (const auto& c : contacts) {
+    touched[std::size_t(c.i)] = 1;
+    if (!c.is_wall()) touched[std::size_t(c.j)] = 1;
+  }
+  double grain_sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (touched[i]) {
+      grain_sum += std::hypot(g.fx[i], g.fy[i]);
+      ++n;
+    }
+  double contact_mean = 0.0;
+  for (const auto& c : contacts) contact_mean += std::hypot(c.fn, c.ft);
+  if (!contacts.empty()) contact_mean /= static_cast<double>(contacts.size());
+  const double grain_mean = n > 0 ? grain_sum / static_cast<double>(n) : 0.0;
+  if (contact_mean > 0.0) return grain_mean / contact_mean;
+  return grain_mean > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
 double kinetic_energy(const Grains& g) {
   double e = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i)

@@ -42,6 +42,13 @@ Strains strains(double h0, double w0, double h, double w);
 // 0 when nothing acts; +inf when grains carry force but no contact does.
 double unbalanced_force_ratio(const Grains& g, const std::vector<ContactRecord>& contacts);
 
+// The same over the grains that touch something (a grain or a wall). With g = 0 a grain
+// without contact carries exactly no force, so counting it would only lower the mean and
+// make an equilibrium criterion easier to meet; grains with one contact are kept (they are
+// not in equilibrium, and the criterion should see them). Used by the preparation and by
+// the consolidation stage of the studies.
+double unbalanced_force_ratio_loaded(const Grains& g, const std::vector<ContactRecord>& contacts);
+
 // Kinetic energy per unit thickness: sum 1/2 m v^2 + 1/2 I omega^2 [J/m].
 double kinetic_energy(const Grains& g);
 

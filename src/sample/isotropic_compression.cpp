@@ -148,25 +148,6 @@ double wall_stress(const Wall& w, const std::vector<Wall>& all) {
   return -w.force.dot(w.servo.direction) / servo_loaded_length(w, all);
 }
 
-// Unbalanced force ratio over the grains that touch something. A grain without any contact
-// carries exactly no force here (g = 0), so counting it would only lower the mean and make
-// the criterion easier to meet; grains with one contact are kept (they are not in
-// equilibrium, and the criterion should see them).
-double unbalanced_held(const World& w, const std::vector<ContactRecord>& cs) {
-  std::vector<char> touched(w.n_grains(), 0);
-  for (const auto& c : cs) {
-    touched[std::size_t(c.i)] = 1;
-    if (!c.is_wall()) touched[std::size_t(c.j)] = 1;
-  }
-  Grains sub;
-  for (std::size_t k = 0; k < w.n_grains(); ++k)
-    if (touched[k]) {
-      sub.x.push_back(w.g.x[k]);
-      sub.fx.push_back(w.g.fx[k]);
-      sub.fy.push_back(w.g.fy[k]);
-    }
-  return measure::unbalanced_force_ratio(sub, cs);
-}
 
 measure::Box inner_box(const std::vector<Wall>& w) {
   return {w[wall_left].a.x(), w[wall_right].a.x(), w[wall_bottom].a.y(), w[wall_top].a.y()};
@@ -264,7 +245,7 @@ Prepared compress_isotropic(const Recipe& rc, bool progress) {
       stresses_ok = stresses_ok && std::abs(s - rc.pressure) <= rc.stress_tolerance * rc.pressure;
     // The contact list is only needed once the walls carry the target.
     if (!stresses_ok) { last_unbalanced = std::numeric_limits<double>::infinity(); return; }
-    last_unbalanced = unbalanced_held(ww, ww.contact_records(true));
+    last_unbalanced = measure::unbalanced_force_ratio_loaded(ww.g, ww.contact_records(true));
     if (last_unbalanced < rc.unbalanced_tolerance) final_state = ww;  // the state at t_k
   };
 

@@ -447,6 +447,14 @@ BOOST_AUTO_TEST_CASE(strains_unbalance_and_energy) {
   std::vector<ContactRecord> cs{grain_contact(0, 1, Vec2::Zero(), Vec2(1, 0), 2.0),
                                 grain_contact(0, 1, Vec2::Zero(), Vec2(0, 1), 3.0, 4.0)};
   BOOST_CHECK_CLOSE_FRACTION(unbalanced_force_ratio(g, cs), 2.5 / 3.5, tol);
+  // A third grain with no contact (and no force) lowers the plain mean to 5/3 over 3.5 but
+  // not the loaded one, which counts grains 0 and 1 only.
+  g.resize(3);  // (resize zeroes every field)
+  g.fx[0] = 3.0;
+  g.fy[0] = 4.0;
+  BOOST_CHECK_CLOSE_FRACTION(unbalanced_force_ratio(g, cs), (5.0 / 3.0) / 3.5, tol);
+  BOOST_CHECK_CLOSE_FRACTION(unbalanced_force_ratio_loaded(g, cs), 2.5 / 3.5, tol);
+  g.resize(2);
 
   // Disk r = 0.01, rho = 2000: m = 0.2 pi, I = m r^2 / 2. v = (3, 4) -> 1/2 m 25;
   // omega = 10 -> 1/2 I 100.

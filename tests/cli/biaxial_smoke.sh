@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The biaxial study at smoke size (issue 6): runs `dem2d reproduce biaxial --size smoke` into a
+# temporary folder and checks, from the summary.json it wrote, the qualitative shape of a
+# dense sand that the program itself asserts: for every confinement a peak of q at least 10 %
+# above the residual mean, contraction (volumetric strain below -1e-4, dilation positive)
+# then net dilation at the end; the peak envelope with phi_peak in [20, 40] deg and |c| at
+# most 5 kPa (10 % of the lowest confining stress). The program must exit non-zero exactly
+# when one of these fails. Args: dem2d executable, source dir.
+set -u
+exe="$1"; src="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+"$exe" reproduce biaxial --size smoke --jobs 2 --out "$tmp/biaxial" > "$tmp/log" 2>&1
+rc=$?
+tail -n 20 "$tmp/log"
+summary="$tmp/biaxial/summary.json"
+if [ ! -s "$summary" ]; then echo "FAIL: no summary.json (exit $rc)"; exit 1; fi
+for f in report.md biaxial.h5 fig_3_16_gsd.png fig_3_19_q_axial.png fig_3_20_volumetric_axial.png \
+         fig_3_20_mohr_peak.png fig_5_23_mohr_residual.png fig_3_18_rotation_end.png; do
+  [ -s "$tmp/biaxial/$f" ] || { echo "FAIL: $f not written"; exit 1; }
+done
+python3 - "$summary" "$rc" <<'EOF'
+import json, sys
+s = json.load(open(sys.argv[1])); rc = int(sys.argv[2])
+m = {x["name"]: x["value"] for x in s["metrics"]}
+fails = []
+def need(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok: fails.append(what)
+need(s["study"] == "biaxial" and s["size"] == "smoke", "summary names the study and the size")
+need(100 <= s["grains"] <= 1000, f"smoke sample of a few hundred grains ({s['grains']})")
+for key in ("wall_s", "threads", "commit"):
+    need(key in s, f"summary has {key}")
+for s3 in (50, 100, 150):
+    t = f"s3_{s3}kPa"
+    qp, qr = m[f"q_peak_{t}"], m[f"q_res_{t}"]
+    need(qp >= 1.10 * qr, f"{t}: peak q {qp:.1f} kPa >= 1.10 x residual {qr:.1f} kPa")
+    vmin, vend = m[f"eps_v_min_{t}"], m[f"eps_v_end_{t}"]  # percent, dilation positive
+    need(vmin < -1e-2 and vend > 0, f"{t}: contraction (min {vmin:+.3f} %) then dilation (end {vend:+.3f} %)")
+    need(m[f"inertial_number_{t}"] < 1e-3, f"{t}: quasi-static, I = {m[f'inertial_number_{t}']:.2g}")
+need(20 <= m["phi_peak"] <= 40, f"phi_peak = {m['phi_peak']:.2f} deg in [20, 40]")
+need(abs(m["c_peak"]) <= 5.0, f"|c| = {abs(m['c_peak']):.2f} kPa <= 5 kPa")
+ok = not fails
+need((rc == 0) == ok, f"exit status {rc} agrees with the assertions ({'pass' if ok else 'fail'})")
+need(s["pass"] == ok, "summary's pass flag agrees")
+sys.exit(0 if ok and rc == 0 else 1)
+EOF

@@ -1,0 +1,511 @@
+#include "validation/biaxial/biaxial_study.hpp"
+
+#include "measure/stress_tensor.hpp"
+#include "sample/sample_file.hpp"
+
+#include <fmt/format.h>
+#include <gsl/gsl_fit.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace dem2d::biaxial {
+
+namespace {
+
+constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
+
+// ---------------------------------------------------------------------------------------
+// The plan: every parameter of the study, in one place (the report prints them all).
+// ---------------------------------------------------------------------------------------
+
+const double* const thesis_sigma3 = thesis::sigma3;
+const double* const thesis_sigma1_peak = thesis::sigma1_peak;
+constexpr double thesis_phi_peak = thesis::phi_peak;
+constexpr double thesis_c = thesis::c;
+constexpr double thesis_phi_c = thesis::phi_c;
+
+// Quasi-static loading: inertial number I = eps_dot d_mean sqrt(rho / sigma_3) (GDR MiDi
+// 2004) at the lowest confinement, where I is largest; quasi-static below 1e-3.
+constexpr double target_inertial_number = 1e-4;
+// The rate check runs the middle confinement at this fraction of the rate (slower: if the
+// result does not move, the chosen rate is already in the quasi-static limit).
+constexpr double rate_check_factor = 0.5;
+// dt = eps sqrt(m_min / kn) (thesis eq. 2.27) with eps = 0.1: the thesis's "50 steps per
+// period" reading (2 pi sqrt(m_min / (2 kn)) / dt = 44 steps per period of the stiffest
+// normal oscillator); its "eps close to 1/50" reading is 2 pi smaller. The time-step check
+// halves eps on the smoke sample.
+constexpr double study_eps = 0.1;
+constexpr double eps_check_factor = 0.5;
+
+sample::Recipe recipe_for(const std::string& size) {
+  sample::Recipe r;  // Table 3.3 frictionless compression, Voivret a = b = 1, d in [1, 2] mm,
+                     // 10 kPa, grid placement, seed 1 (sample/isotropic_compression.hpp)
+  if (size == "full") {
+    // Thesis 3.7: L = 6 cm, h = 12 cm and "greater than 4000 particles" (its REV argument).
+    // With d in [1, 2] mm, Voivret a = b = 1 (uniform by area) the mean grain area is
+    // pi/4 * 2 mm^2, and the dense frictionless packing (solid fraction 0.84) of a 6 x 12 cm
+    // box holds 3850 grains: the two statements cannot both hold. We keep the grain count
+    // (the REV criterion is the thesis's reason for the size) and the aspect ratio, and
+    // scale the box by 1.02 to 6.12 x 12.24 cm (4006 grains, seed 1). The report says so.
+    r.width = 0.0612;
+    r.height = 0.1224;
+  } else {
+    r.width = 0.02;   // same aspect ratio h = 2 L, about 400 grains
+    r.height = 0.04;
+  }
+  r.pressure = 10e3;  // thesis 3.7: isotropic compression at 10 kPa, mu = 0, g = 0
+  return r;
+}
+
+struct Plan {
+  sample::Recipe recipe;
+  double strain_rate = 0;
+  double max_axial_strain = 0.3;
+  double record_every = 2.5e-4;
+  double residual_window = 0.10;  // residual state: mean over the last 10 % of axial strain
+};
+
+Plan plan_for(const std::string& size) {
+  Plan p;
+  p.recipe = recipe_for(size);
+  const double d_mean = 0.5 * (p.recipe.dmin + p.recipe.dmax);
+  p.strain_rate = target_inertial_number / (d_mean * std::sqrt(p.recipe.density / thesis_sigma3[0]));
+  // The deviator leaves the peak by 5 % and ends its softening by about 10 % of axial strain;
+  // after that it fluctuates with a period of a few percent (a shear band reorganising), so
+  // the test runs to 30 % and the residual state is the mean over its last 10 %.
+  p.max_axial_strain = 0.3;
+  p.record_every = size == "full" ? 2.5e-4 : 5e-4;
+  p.residual_window = 0.10;
+  return p;
+}
+
+TestSpec base_spec(const Plan& p, double sigma3) {
+  TestSpec s;
+  s.name = fmt::format("s3_{:.0f}kPa", sigma3 / 1e3);
+  s.sigma3 = sigma3;
+  s.strain_rate = p.strain_rate;
+  s.max_axial_strain = p.max_axial_strain;
+  s.eps = study_eps;
+  s.record_every = p.record_every;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------
+// Reductions
+// ---------------------------------------------------------------------------------------
+
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() < 2) return nan_v;
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  return c1;
+}
+
+double rel_diff(double a, double ref) { return std::abs(ref) > 0 ? (a - ref) / std::abs(ref) : nan_v; }
+
+}  // namespace
+
+TestSummary summarise(const TestResult& t, const std::string& role, double residual_window) {
+  TestSummary s;
+  s.name = t.spec.name;
+  s.role = role;
+  s.sigma3_target = t.spec.sigma3;
+  const auto& rows = t.rows;
+  if (rows.empty()) throw InputError(fmt::format("biaxial test '{}': no rows recorded", t.spec.name));
+  // peak: the row of largest q (each row is the mean over record_every of strain)
+  std::size_t ip = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k].q > rows[ip].q) ip = k;
+  s.q_peak = rows[ip].q;
+  s.eps_a_peak = rows[ip].eps_a;
+  s.sigma1_peak = rows[ip].sigma1;
+  s.sigma3_peak = rows[ip].sigma3;
+  s.phi_mob_peak = measure::mobilised_friction_deg(s.sigma1_peak, s.sigma3_peak);
+  // residual window
+  const double e_end = rows.back().eps_a;
+  s.window_from = e_end - residual_window;
+  s.window_to = e_end;
+  std::vector<double> we, wq, wv;
+  double s1 = 0, s3 = 0;
+  for (const auto& r : rows)
+    if (r.eps_a >= s.window_from) {
+      we.push_back(r.eps_a);
+      wq.push_back(r.q);
+      wv.push_back(r.eps_v);
+      s1 += r.sigma1;
+      s3 += r.sigma3;
+    }
+  const double n = double(we.size());
+  s.sigma1_res = s1 / n;
+  s.sigma3_res = s3 / n;
+  s.q_res = s.sigma1_res - s.sigma3_res;
+  double var = 0;
+  for (double q : wq) var += (q - s.q_res) * (q - s.q_res);
+  s.q_res_sd = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+  s.phi_mob_res = measure::mobilised_friction_deg(s.sigma1_res, s.sigma3_res);
+  s.q_res_slope = slope(we, wq);
+  s.eps_v_res_slope = slope(we, wv);
+  // volumetric response
+  std::size_t iv = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k].eps_v < rows[iv].eps_v) iv = k;
+  s.eps_v_min = rows[iv].eps_v;
+  s.eps_a_at_eps_v_min = rows[iv].eps_a;
+  s.eps_v_end = rows.back().eps_v;
+  // Dilatancy angle in 2D, with eps_v dilation positive and eps_a compression positive:
+  // sin psi = -(d eps_1 + d eps_3) / (d eps_1 - d eps_3) (compression-positive eps_1, eps_3)
+  // = r / (2 + r), r = d eps_v / d eps_a, over sliding windows of 1 % axial strain.
+  double psi_max = -90;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<double> x, y;
+    for (std::size_t j = k; j < rows.size() && rows[j].eps_a <= rows[k].eps_a + 0.01; ++j) {
+      x.push_back(rows[j].eps_a);
+      y.push_back(rows[j].eps_v);
+    }
+    if (x.size() < 3 || x.back() - x.front() < 0.009) continue;
+    const double r = slope(x, y);
+    const double sp = r / (2.0 + r);
+    if (std::abs(sp) < 1) psi_max = std::max(psi_max, std::asin(sp) * 180.0 / pi);
+  }
+  s.dilatancy_max_deg = psi_max;
+  double in = 0, lw = 0, dev = 0;
+  for (const auto& r : rows) {
+    in += r.inertial_number;
+    lw += std::abs((r.lw_s1 - r.lw_s2) - r.q);
+    dev = std::max(dev, std::abs(r.sigma3 - t.spec.sigma3) / t.spec.sigma3);
+  }
+  s.inertial_number = in / double(rows.size());
+  s.lw_vs_wall_q = s.q_peak > 0 ? lw / double(rows.size()) / s.q_peak : nan_v;
+  s.sigma3_max_dev = dev;
+  return s;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Running
+// ---------------------------------------------------------------------------------------
+
+struct Job {
+  const sample::Prepared* sample;
+  TestSpec spec;
+  std::string role;
+  double cost;  // relative, to start the longest first
+};
+
+std::mutex print_mutex;
+void say(const StudyOptions& o, const std::string& msg) {
+  if (!o.progress) return;
+  std::lock_guard<std::mutex> lock(print_mutex);
+  fmt::print(stderr, "{}\n", msg);
+  std::fflush(stderr);
+}
+
+std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const StudyOptions& o) {
+  std::vector<TestResult> out(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    // Each test on one thread: the tests are independent, so --jobs N runs N at once and
+    // every test gives the same bits whatever N is.
+    omp_set_num_threads(1);
+    while (true) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= order.size()) return;
+      const Job& j = jobs[order[k]];
+      try {
+        say(o, fmt::format("biaxial: start {} ({}, {} grains)", j.spec.name, j.role, j.sample->grains.size()));
+        out[order[k]] = run_test(*j.sample, j.spec, [&](const std::string& m) { say(o, "  " + m); });
+        const TestResult& r = out[order[k]];
+        say(o, fmt::format("biaxial: done {} ({}): {} + {} steps, {:.1f} s", j.spec.name, j.role,
+                           r.consolidation.steps, r.shear_steps, r.wall_s));
+      } catch (...) {
+        errors[order[k]] = std::current_exception();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(o.jobs, int(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+bool same_recipe(const sample::Recipe& a, const sample::Recipe& b) {
+  return a.width == b.width && a.height == b.height && a.dmin == b.dmin && a.dmax == b.dmax && a.a == b.a &&
+         a.b == b.b && a.pressure == b.pressure && a.seed == b.seed && a.placement == b.placement &&
+         a.eps == b.eps && a.density == b.density && a.unbalanced_tolerance == b.unbalanced_tolerance &&
+         a.stress_tolerance == b.stress_tolerance && a.inertial_number == b.inertial_number;
+}
+
+sample::Prepared get_sample(const sample::Recipe& rc, const std::string& path, const StudyOptions& o,
+                            bool& reused, double& wall_s) {
+  namespace fs = std::filesystem;
+  reused = false;
+  if (o.reuse_sample && fs::exists(path)) {
+    sample::Prepared p = sample::load_sample(path);
+    if (same_recipe(p.recipe, rc)) {
+      reused = true;
+      wall_s = p.wall_s;
+      say(o, fmt::format("biaxial: reusing the sample in {} ({} grains)", path, p.grains.size()));
+      return p;
+    }
+    say(o, fmt::format("biaxial: {} holds another recipe; preparing a new sample", path));
+  }
+  say(o, fmt::format("biaxial: preparing a {:.0f} x {:.0f} mm sample at {:.0f} kPa", rc.width * 1e3,
+                     rc.height * 1e3, rc.pressure / 1e3));
+  sample::Prepared p = sample::compress_isotropic(rc, o.progress);
+  wall_s = p.wall_s;
+  sample::save_sample(path, p);
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------
+// The smoke assertions (brief of issue 6): qualitative shape of a dense sand.
+// ---------------------------------------------------------------------------------------
+
+// A distinct peak: q_peak at least 10 % above the residual mean, well beyond the scatter
+// of the interval-mean rows of a few hundred grains.
+constexpr double peak_margin = 1.10;
+// Contraction: the volumetric strain (dilation positive) first goes below -1e-4 (the wall
+// positions resolve strains far smaller; 1e-4 is about the elastic contraction the step
+// from the isotropic state would give); dilation: it ends above zero (net dilation).
+constexpr double contraction_min = -1e-4;
+// phi_peak between 20 and 40 degrees (brief), cohesion near zero: |c| below 10 % of the
+// lowest confining stress.
+constexpr double phi_lo = 20.0, phi_hi = 40.0, c_rel_max = 0.10;
+
+std::vector<Check> evaluate_checks(const StudyResult& r) {
+  std::vector<Check> cs;
+  for (const auto& s : r.summaries) {
+    if (s.role != "main") continue;
+    cs.push_back({"peak_above_residual_" + s.name, s.q_peak >= peak_margin * s.q_res,
+                  fmt::format("q_peak = {:.1f} kPa, q_res = {:.1f} kPa (need q_peak >= {:.2f} q_res)",
+                              s.q_peak / 1e3, s.q_res / 1e3, peak_margin)});
+    cs.push_back({"contraction_then_dilation_" + s.name,
+                  s.eps_v_min < contraction_min && s.eps_v_end > 0,
+                  fmt::format("eps_v min {:+.4f} at eps_a {:.4f}, end {:+.4f} (need min < {}, end > 0)",
+                              s.eps_v_min, s.eps_a_at_eps_v_min, s.eps_v_end, contraction_min)});
+  }
+  // Reported, not asserted: a resistance to rolling can only hinder the grains, so removing
+  // it should not make the sample stronger (beyond the scatter of a smoke sample, 1 deg).
+  {
+    const TestSummary *ref = nullptr, *nr = nullptr;
+    for (const auto& s : r.summaries) {
+      if (s.role == "sens_no_rolling") nr = &s;
+      if ((s.role == "eps_ref" || (s.role == "main" && r.options.size == "smoke")) && s.name == "s3_100kPa") ref = &s;
+    }
+    if (ref && nr)
+      cs.push_back({"rolling_resistance_does_not_weaken",
+                    nr->phi_mob_peak <= ref->phi_mob_peak + 1.0 && nr->phi_mob_res <= ref->phi_mob_res + 1.0,
+                    fmt::format("smoke sample, 100 kPa: phi_mob peak/residual {:.2f}/{:.2f} deg with psi = {}, "
+                                "{:.2f}/{:.2f} deg with psi = 0 (need psi = 0 not above by more than 1 deg)",
+                                ref->phi_mob_peak, ref->phi_mob_res, table_3_3_contact().rolling.psi, nr->phi_mob_peak,
+                                nr->phi_mob_res),
+                    false});
+  }
+  cs.push_back({"phi_peak_in_range", r.peak.phi_deg >= phi_lo && r.peak.phi_deg <= phi_hi,
+                fmt::format("phi_peak = {:.2f} deg (need {} to {})", r.peak.phi_deg, phi_lo, phi_hi)});
+  const double c_max = c_rel_max * thesis_sigma3[0];
+  cs.push_back({"cohesion_near_zero", std::abs(r.peak.c) <= c_max,
+                fmt::format("c = {:.2f} kPa (need |c| <= {:.1f} kPa)", r.peak.c / 1e3, c_max / 1e3)});
+  return cs;
+}
+
+std::vector<Metric> make_metrics(const StudyResult& r) {
+  std::vector<Metric> m;
+  auto kpa = [](double v) { return v / 1e3; };
+  for (const auto& s : r.summaries) {
+    if (s.role != "main") continue;
+    double th_s1 = nan_v, th_s3 = nan_v;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(thesis_sigma3[k] - s.sigma3_target) < 1.0) { th_s1 = thesis_sigma1_peak[k]; th_s3 = thesis_sigma3[k]; }
+    const std::string tag = s.name;  // s3_50kPa
+    m.push_back({"sigma1_peak_" + tag, kpa(s.sigma1_peak), kpa(th_s1), "kPa", "Table 3.4"});
+    m.push_back({"q_peak_" + tag, kpa(s.q_peak), kpa(th_s1 - th_s3), "kPa", "Table 3.4: sigma1 - sigma3"});
+    m.push_back({"phi_mob_peak_" + tag, s.phi_mob_peak, measure::mobilised_friction_deg(th_s1, th_s3), "deg",
+                 "asin(q / (sigma1 + sigma3)), thesis eq. 1.6 on Table 3.4"});
+    m.push_back({"eps_a_peak_" + tag, 100 * s.eps_a_peak, nan_v, "%", "axial strain at peak"});
+    m.push_back({"q_res_" + tag, kpa(s.q_res), nan_v, "kPa", "mean over the residual window"});
+    m.push_back({"phi_mob_res_" + tag, s.phi_mob_res, nan_v, "deg", "residual mobilised friction"});
+    m.push_back({"q_res_slope_" + tag, kpa(s.q_res_slope) / 100, nan_v, "kPa per %", "dq/d eps_a over the window"});
+    m.push_back({"eps_v_min_" + tag, 100 * s.eps_v_min, nan_v, "%", "largest contraction (dilation positive)"});
+    m.push_back({"eps_v_end_" + tag, 100 * s.eps_v_end, nan_v, "%", "volumetric strain at the end"});
+    m.push_back({"dilatancy_max_" + tag, s.dilatancy_max_deg, nan_v, "deg", "largest dilatancy angle"});
+    m.push_back({"inertial_number_" + tag, s.inertial_number, nan_v, "-", "mean over the test"});
+  }
+  m.push_back({"phi_peak", r.peak.phi_deg, thesis_phi_peak, "deg", "envelope tangent to the peak circles"});
+  m.push_back({"c_peak", kpa(r.peak.c), thesis_c, "kPa", "cohesion of that envelope"});
+  m.push_back({"phi_c", r.residual.phi_deg, thesis_phi_c, "deg", "envelope of the residual circles (Table 5.3)"});
+  m.push_back({"c_res", kpa(r.residual.c), nan_v, "kPa", "cohesion of the residual envelope"});
+  m.push_back({"phi_peak_c0", r.phi_peak_c0, thesis_phi_peak, "deg", "peak envelope with c = 0 imposed"});
+  m.push_back({"phi_c_c0", r.phi_res_c0, thesis_phi_c, "deg", "residual envelope with c = 0 imposed"});
+  // rate and time-step checks: relative differences of the check run to its reference
+  auto find = [&](const std::string& role, const std::string& name) -> const TestSummary* {
+    for (const auto& s : r.summaries)
+      if (s.role == role && s.name == name) return &s;
+    return nullptr;
+  };
+  for (const char* role : {"rate_check", "eps_check"}) {
+    for (const auto& c : r.summaries) {
+      if (c.role != role) continue;
+      const std::string ref_role = std::string(role) == "rate_check" ? "main" : "eps_ref";
+      const TestSummary* ref = find(ref_role, c.name);
+      if (!ref && std::string(role) == "eps_check") ref = find("main", c.name);
+      if (!ref) continue;
+      const std::string p = std::string(role) + "_";
+      m.push_back({p + "q_peak_rel_diff", 100 * rel_diff(c.q_peak, ref->q_peak), nan_v, "%", c.name});
+      m.push_back({p + "q_res_rel_diff", 100 * rel_diff(c.q_res, ref->q_res), nan_v, "%", c.name});
+      m.push_back({p + "phi_mob_peak_diff", c.phi_mob_peak - ref->phi_mob_peak, nan_v, "deg", c.name});
+      m.push_back({p + "eps_v_end_diff", 100 * (c.eps_v_end - ref->eps_v_end), nan_v, "% (strain)", c.name});
+    }
+  }
+  for (const char* role : {"sens_no_rolling", "sens_no_stick_slip"})
+    for (const auto& c : r.summaries) {
+      if (c.role != role) continue;
+      const TestSummary* ref = find("eps_ref", c.name);
+      if (!ref) ref = find("main", c.name);
+      if (!ref) continue;
+      const std::string p = std::string(role) + "_";
+      m.push_back({p + "phi_mob_peak", c.phi_mob_peak, nan_v, "deg", c.name + ", smoke sample"});
+      m.push_back({p + "phi_mob_res", c.phi_mob_res, nan_v, "deg", c.name + ", smoke sample"});
+      m.push_back({p + "phi_mob_peak_diff", c.phi_mob_peak - ref->phi_mob_peak, nan_v, "deg", "against the full model"});
+      m.push_back({p + "phi_mob_res_diff", c.phi_mob_res - ref->phi_mob_res, nan_v, "deg", "against the full model"});
+    }
+  m.push_back({"grains", double(r.sample.grains.size()), thesis::min_grains, "-", "thesis: more than 4000"});
+  m.push_back({"porosity_10kPa", r.sample.porosity, nan_v, "-", "after the isotropic compression"});
+  m.push_back({"coordination_10kPa", r.sample.coordination, nan_v, "-", "Z = 2 Nc / N"});
+  return m;
+}
+
+// The commit the run's source tree is at, read at run time (the compile-time DEM2D_GIT_COMMIT
+// is the one CMake saw when it configured, which may be older), with "+dirty" when the engine
+// or study sources differ from it. Falls back to the compile-time value without git.
+std::string run_output(const std::string& cmd) {
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, f)) out += buf;
+    if (pclose(f) != 0) return "";
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+std::string now_commit() {
+  const std::string src = DEM2D_SOURCE_DIR;
+  const std::string head = run_output("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
+  if (head.empty()) return DEM2D_GIT_COMMIT;
+  const std::string dirty = run_output("git -C '" + src +
+                                       "' status --porcelain -- src validation verification CMakeLists.txt 2>/dev/null");
+  return dirty.empty() ? head : head + "+dirty";
+}
+
+}  // namespace
+
+int run_study(const StudyOptions& opt) {
+  namespace fs = std::filesystem;
+  if (opt.size != "smoke" && opt.size != "full")
+    throw InputError(fmt::format("reproduce biaxial: --size {}; expected smoke or full", opt.size));
+  if (opt.jobs < 1) throw InputError(fmt::format("reproduce biaxial: --jobs {}; expected >= 1", opt.jobs));
+  if (opt.out.empty()) throw InputError("reproduce biaxial: no output folder given");
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  fs::create_directories(opt.out);
+
+  StudyResult R;
+  R.options = opt;
+  R.commit = now_commit();
+  R.threads = opt.jobs;
+  const Plan plan = plan_for(opt.size);
+  R.residual_window = plan.residual_window;
+
+  // The preparation is one run; let it use the threads the tests will use.
+  omp_set_num_threads(opt.jobs);
+  R.sample = get_sample(plan.recipe, opt.out + "/sample.h5", opt, R.sample_reused, R.prep_wall_s);
+  const bool full = opt.size == "full";
+  const Plan smoke_plan = plan_for("smoke");
+  if (full) {
+    bool reused = false;
+    R.smoke_sample = get_sample(smoke_plan.recipe, opt.out + "/sample_eps_check.h5", opt, reused, R.smoke_prep_wall_s);
+    R.has_separate_eps_sample = true;
+  }
+
+  std::vector<Job> jobs;
+  for (double s3 : thesis::sigma3) jobs.push_back({&R.sample, base_spec(plan, s3), "main", s3 / 1e5});
+  {
+    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    s.strain_rate *= rate_check_factor;
+    jobs.push_back({&R.sample, s, "rate_check", 1.0 / rate_check_factor});
+  }
+  // time-step check on the smoke sample (for the full size: its own smoke sample; the cost
+  // ratio of a smoke test to a full test is about the grain-count ratio)
+  const sample::Prepared* eps_sample = full ? &R.smoke_sample : &R.sample;
+  const double small = full ? double(R.smoke_sample.grains.size()) / double(R.sample.grains.size()) : 1.0;
+  if (full) jobs.push_back({eps_sample, base_spec(smoke_plan, thesis_sigma3[1]), "eps_ref", small});
+  {
+    TestSpec s = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
+    s.eps *= eps_check_factor;
+    jobs.push_back({eps_sample, s, "eps_check", small / eps_check_factor});
+  }
+  // Sensitivity on the smoke sample at the middle confinement: the same test without rolling
+  // resistance (psi = 0), and with mu_k = mu_s = 0.5 (the stick-slip law then is the
+  // visco-elastic, Coulomb-capped law): what each ingredient of the model adds to the strength.
+  {
+    TestSpec s = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
+    s.grain_contact.rolling.psi = 0.0;
+    jobs.push_back({eps_sample, s, "sens_no_rolling", small});
+    TestSpec u = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
+    u.grain_contact.tangential.mu_k = u.grain_contact.tangential.mu_s;
+    jobs.push_back({eps_sample, u, "sens_no_stick_slip", small});
+  }
+  // Peak and end pictures come with every test; the end state of the middle test is the
+  // Fig. 3.18 picture.
+  R.tests = run_jobs(jobs, opt);
+  for (std::size_t k = 0; k < jobs.size(); ++k) R.summaries.push_back(summarise(R.tests[k], jobs[k].role, plan.residual_window));
+
+  std::vector<Circle> pk, rs;
+  for (const auto& s : R.summaries)
+    if (s.role == "main") {
+      pk.push_back({s.sigma1_peak, s.sigma3_peak});
+      rs.push_back({s.sigma1_res, s.sigma3_res});
+    }
+  R.peak = fit_envelope(pk);
+  R.residual = fit_envelope(rs);
+  R.phi_peak_c0 = fit_phi_cohesionless_deg(pk);
+  R.phi_res_c0 = fit_phi_cohesionless_deg(rs);
+  R.checks = evaluate_checks(R);
+  R.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+  R.metrics = make_metrics(R);
+  write_report(R);
+
+  bool ok = true;
+  for (const auto& c : R.checks) {
+    if (!c.pass && c.asserted) ok = false;
+    say(opt, fmt::format("{} {}: {}", c.pass ? "ok  " : "FAIL", c.name, c.detail));
+  }
+  say(opt, fmt::format("biaxial: phi_peak = {:.2f} deg (thesis {}), c = {:.2f} kPa, phi_c = {:.2f} deg (thesis {}); "
+                       "report in {} ({:.0f} s)",
+                       R.peak.phi_deg, thesis_phi_peak, R.peak.c / 1e3, R.residual.phi_deg, thesis_phi_c, opt.out,
+                       R.wall_s));
+  if (!ok && opt.size == "smoke") return 1;
+  return 0;
+}
+
+}  // namespace dem2d::biaxial

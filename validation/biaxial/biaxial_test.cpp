@@ -1,0 +1,350 @@
+#include "validation/biaxial/biaxial_test.hpp"
+
+#include "contact/rolling_shifted_normal.hpp"
+#include "measure/packing.hpp"
+#include "measure/stress_tensor.hpp"
+#include "walls/wall_motion.hpp"
+#include "world/build_world.hpp"
+#include "world/model_dispatch.hpp"
+#include "world/step.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace dem2d::biaxial {
+
+ContactParams table_3_3_contact() {
+  ContactParams c;
+  c.normal = {1.2e7, 41.38};               // Table 3.3: kn [N/m/m], nu_n [kg/s/m]
+  c.tangential = {9.6e6, 33.10, 0.5, 0.4};  // Table 3.3: ks, nu_s, mu_s, mu_k
+  c.rolling = {0.0, 0.5};                   // thesis eq. 4.6: psi = 0.5
+  return c;
+}
+
+ContactParams smooth_wall_contact() {
+  ContactParams c = table_3_3_contact();
+  c.tangential.mu_s = c.tangential.mu_k = 0.0;
+  c.rolling.psi = 0.0;
+  return c;
+}
+
+const std::vector<std::string>& row_columns() {
+  static const std::vector<std::string> c = {
+      "t", "eps_a", "eps_v", "eps_l", "sigma1", "sigma3", "q", "p", "lw_s1", "lw_s2", "lw_angle",
+      "porosity", "coordination", "sliding_fraction", "inertial_number", "kinetic_energy",
+      "rotational_energy", "overlap_ratio", "rolling_lever"};
+  return c;
+}
+
+std::vector<double> row_values(const Row& r) {
+  return {r.t, r.eps_a, r.eps_v, r.eps_l, r.sigma1, r.sigma3, r.q, r.p, r.lw_s1, r.lw_s2,
+          r.lw_angle, r.porosity, r.coordination, r.sliding_fraction, r.inertial_number,
+          r.kinetic_energy, r.rotational_energy, r.overlap_ratio, r.rolling_lever};
+}
+
+namespace {
+
+using sample::wall_bottom;
+using sample::wall_left;
+using sample::wall_right;
+using sample::wall_top;
+
+// The equilibrium criterion is evaluated every this many steps, as in the preparation.
+constexpr long long check_every = 200;
+
+struct BoxGeom {
+  double xl, xr, yb, yt;
+  double w() const { return xr - xl; }
+  double h() const { return yt - yb; }
+};
+
+BoxGeom box_of(const std::vector<Wall>& w) {
+  return {w[wall_left].a.x(), w[wall_right].a.x(), w[wall_bottom].a.y(), w[wall_top].a.y()};
+}
+
+// Compressive stress on wall k as its servo measures it: the grains' push against the wall's
+// inward direction over the loaded length.
+double wall_stress(const Wall& w, const std::vector<Wall>& all) {
+  return -w.force.dot(w.servo.direction) / servo_loaded_length(w, all);
+}
+
+WallSpec servo_wall(int k, const Vec2& a, const Vec2& b, const TestSpec& s, double cap) {
+  static const Vec2 inward[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  WallSpec w;
+  w.name = sample::box_wall_name(k);
+  w.a = a;
+  w.b = b;
+  w.contact = s.wall_contact;
+  w.motion = WallMotionKind::servo;
+  w.servo.target_stress = s.sigma3;
+  w.servo.direction = inward[k];
+  w.servo.max_speed = cap;
+  // the loaded length of a lateral wall is the current sample height, of a platen the width
+  if (k == wall_left || k == wall_right) w.servo.between = {"bottom", "top"};
+  else w.servo.between = {"left", "right"};
+  return w;
+}
+
+
+Snapshot take_snapshot(const World& w, double eps_a, double q) {
+  Snapshot s;
+  s.eps_a = eps_a;
+  s.q = q;
+  s.x = w.g.x;
+  s.y = w.g.y;
+  s.r = w.g.r;
+  s.rot_accum = w.g.rot_accum;
+  const BoxGeom b = box_of(w.walls);
+  s.xmin = b.xl; s.xmax = b.xr; s.ymin = b.yb; s.ymax = b.yt;
+  return s;
+}
+
+void validate(const TestSpec& s, const sample::Prepared& p) {
+  auto need = [&](bool ok, const char* what, double v, const char* expected) {
+    if (!ok) throw InputError(fmt::format("biaxial test '{}': {} = {}; expected {}", s.name, what, v, expected));
+  };
+  need(s.sigma3 > 0, "sigma3", s.sigma3, "> 0 Pa");
+  need(s.strain_rate > 0, "strain_rate", s.strain_rate, "> 0 1/s");
+  need(s.max_axial_strain > 0 && s.max_axial_strain < 0.5, "max_axial_strain", s.max_axial_strain, "in (0, 0.5)");
+  need(s.eps > 0, "eps", s.eps, "> 0");
+  need(s.record_every > 0 && s.record_every < s.max_axial_strain, "record_every", s.record_every,
+       "in (0, max_axial_strain)");
+  need(p.walls.size() == 4, "number of sample walls", double(p.walls.size()), "4 (left, right, bottom, top)");
+  need(p.grains.size() > 0, "number of grains", 0.0, "> 0");
+}
+
+}  // namespace
+
+TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Progress& progress) {
+  validate(spec, smp);
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const sample::Recipe& rc = smp.recipe;
+  TestResult res;
+  res.spec = spec;
+  res.grains = smp.grains.size();
+  res.density = rc.density;
+  // Inertial number with the mean of the size range, as the preparation defines it.
+  res.d_mean = 0.5 * (rc.dmin + rc.dmax);
+
+  // --- scene: the prepared grains, Table 3.3 friction, four servo walls at sigma_3
+  Scene s;
+  s.source_file = "(biaxial " + spec.name + ")";
+  s.title = "biaxial compression " + spec.name;
+  s.gravity = Vec2::Zero();  // Table 3.3: g = 0
+  s.tangential = TangentialLawKind::stick_slip;
+  s.rolling = RollingLawKind::shifted_normal;
+  s.clip_normal = true;
+  MaterialSpec m;
+  m.name = "sand";
+  m.density = rc.density;
+  m.contact = spec.grain_contact;
+  s.materials.push_back(m);
+  GroupSpec gr;
+  gr.name = "grains";
+  gr.material = "sand";
+  s.groups.push_back(gr);
+  const Grains& g0 = smp.grains;
+  for (std::size_t k = 0; k < g0.size(); ++k) {
+    GrainSpec gs;
+    gs.x = g0.x[k]; gs.y = g0.y[k]; gs.r = g0.r[k];
+    gs.vx = g0.vx[k]; gs.vy = g0.vy[k]; gs.omega = g0.omega[k]; gs.theta = g0.theta[k];
+    gs.group = "grains";
+    s.grains.inline_grains.push_back(gs);
+  }
+  const BoxGeom b0 = box_of(smp.walls);
+  // Lateral walls reach 3 dmax past the platens (which only move inwards); the platens reach
+  // one sample width past the lateral walls, which move out as the sample bulges and dilates
+  // (by well under a width at 20 % axial strain), so the corners stay closed.
+  const double e = 3.0 * rc.dmax, ew = b0.w();
+  const double eps_dot_c =
+      spec.consolidation_inertial_number / (res.d_mean * std::sqrt(rc.density / spec.sigma3));
+  const double cap_side = 0.5 * eps_dot_c * b0.w(), cap_cap = 0.5 * eps_dot_c * b0.h();
+  s.walls.push_back(servo_wall(wall_left, {b0.xl, b0.yb - e}, {b0.xl, b0.yt + e}, spec, cap_side));
+  s.walls.push_back(servo_wall(wall_right, {b0.xr, b0.yb - e}, {b0.xr, b0.yt + e}, spec, cap_side));
+  s.walls.push_back(servo_wall(wall_bottom, {b0.xl - ew, b0.yb}, {b0.xr + ew, b0.yb}, spec, cap_cap));
+  s.walls.push_back(servo_wall(wall_top, {b0.xl - ew, b0.yt}, {b0.xr + ew, b0.yt}, spec, cap_cap));
+  s.time_step.eps = spec.eps;
+  s.max_overlap_fraction = 0.5;
+
+  BuildReport br;
+  World w = build_world(s, &br);
+  res.dt = w.dt;
+  res.dt_critical = br.time_step.dt_critical;
+  // Servo gain that stays stable with the contact dashpots (sample::servo_gain).
+  const double alpha = sample::servo_gain(spec.wall_contact, w.dt);
+  for (auto& wl : w.walls) wl.servo.alpha = alpha;
+
+  auto last_print = clock::now();
+  auto say = [&](const std::string& msg) {
+    if (!progress) return;
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - last_print).count() < 5.0) return;
+    last_print = now;
+    progress(msg);
+  };
+  auto check_flags = [&](const StepFlags& f, const char* phase) {
+    if (f.overlap_too_large || f.not_finite)
+      throw InstabilityError(fmt::format("biaxial test '{}' ({}): unstable at step {} (t = {:.6g} s): {}; lower eps "
+                                         "(now {}) or the strain rate (now {} 1/s)",
+                                         spec.name, phase, w.step, w.t,
+                                         f.not_finite ? "a position is not finite" : "an overlap above half a radius",
+                                         spec.eps, spec.strain_rate),
+                             w.step, -1);
+  };
+
+  with_model(w, [&](auto model) {
+    using S = Stepper<decltype(model)>;
+
+    // --- 1. consolidation to sigma_3 with friction on (the sample was compressed with mu = 0)
+    bool settled = false;
+    double last_unb = std::numeric_limits<double>::infinity();
+    double last_sig[4] = {0, 0, 0, 0};
+    while (!settled) {
+      const bool due = w.step % check_every == 0;
+      const StepFlags f = S::step(w, [&](const World& ww) {
+        if (!due) return;
+        bool ok = true;
+        for (int k = 0; k < 4; ++k) {
+          last_sig[k] = wall_stress(ww.walls[k], ww.walls);
+          ok = ok && std::abs(last_sig[k] - spec.sigma3) <= spec.stress_tolerance * spec.sigma3;
+        }
+        if (!ok) { last_unb = std::numeric_limits<double>::infinity(); return; }
+        last_unb = measure::unbalanced_force_ratio_loaded(ww.g, ww.contact_records(true));
+        if (last_unb < spec.unbalanced_tolerance) settled = true;
+      });
+      check_flags(f, "consolidation");
+      if (!settled && w.t >= spec.max_consolidation_time)
+        throw InputError(fmt::format(
+            "biaxial test '{}': no equilibrium at sigma_3 = {} kPa after max_consolidation_time = {} s: unbalanced "
+            "force ratio {:.3g} (tolerance {}), wall stresses {:.4g}/{:.4g}/{:.4g}/{:.4g} kPa",
+            spec.name, spec.sigma3 / 1e3, spec.max_consolidation_time, last_unb, spec.unbalanced_tolerance,
+            last_sig[0] / 1e3, last_sig[1] / 1e3, last_sig[2] / 1e3, last_sig[3] / 1e3));
+      say(fmt::format("{}: consolidating, t = {:.4f} s, walls {:.1f}/{:.1f}/{:.1f}/{:.1f} kPa, unbalanced {:.2e}",
+                      spec.name, w.t, last_sig[0] / 1e3, last_sig[1] / 1e3, last_sig[2] / 1e3,
+                      last_sig[3] / 1e3, last_unb));
+    }
+    {
+      Consolidation& c = res.consolidation;
+      c.sim_time = w.t;
+      c.steps = w.step;
+      c.unbalanced = last_unb;
+      for (int k = 0; k < 4; ++k) c.sigma_walls[k] = last_sig[k];
+      const BoxGeom b = box_of(w.walls);
+      c.width = b.w();
+      c.height = b.h();
+      c.porosity = measure::porosity(w.g, {b.xl, b.xr, b.yb, b.yt});
+      c.coordination = measure::coordination(w.contact_records(false), w.n_grains()).z;
+    }
+
+    // --- 2. shearing: platens at +-v/2, lateral walls keep sigma_3
+    const BoxGeom bs = box_of(w.walls);
+    const double H0 = bs.h(), W0 = bs.w(), A0 = H0 * W0;
+    const double v = spec.strain_rate * H0;
+    w.walls[wall_bottom].motion = WallMotionKind::translate;
+    w.walls[wall_bottom].pieces = {VelocityPiece{0.0, Vec2(0.0, 0.5 * v)}};
+    w.walls[wall_top].motion = WallMotionKind::translate;
+    w.walls[wall_top].pieces = {VelocityPiece{0.0, Vec2(0.0, -0.5 * v)}};
+    // The lateral walls need about eps_dot W0 / 2 (more while the sample dilates); the cap
+    // only bounds them if they lose their contacts.
+    for (int k : {wall_left, wall_right}) w.walls[k].servo.max_speed = v;
+    std::fill(w.g.rot_accum.begin(), w.g.rot_accum.end(), 0.0);  // Fig. 3.18: rotation during shear
+
+    const double t_start = w.t;
+    const long long step_start = w.step;
+    const long long per_row =
+        std::max(1LL, (long long)std::llround(spec.record_every / (spec.strain_rate * w.dt)));
+    const long long per_snap =
+        spec.snapshot_every > 0 ? std::max(1LL, (long long)std::llround(spec.snapshot_every / spec.strain_rate / w.dt))
+                                : 0;
+    double acc_s1 = 0, acc_s3 = 0;
+    long long acc_n = 0;
+    double q_best = -std::numeric_limits<double>::infinity();
+    bool done = false;
+    while (!done) {
+      const StepFlags f = S::step(w, [&](const World& ww) {
+        const BoxGeom b = box_of(ww.walls);
+        const auto& wl = ww.walls;
+        // loads the grains put on the walls: top pushed up (+y), bottom down, right +x, left -x
+        acc_s1 += 0.5 * (wl[wall_top].force.y() - wl[wall_bottom].force.y()) / b.w();
+        acc_s3 += 0.5 * (wl[wall_right].force.x() - wl[wall_left].force.x()) / b.h();
+        ++acc_n;
+        const long long k = ww.step - step_start;
+        if (k == 0 || k % per_row != 0) {
+          if (per_snap && k > 0 && k % per_snap == 0)
+            res.extra.push_back(take_snapshot(ww, (H0 - b.h()) / H0, std::nan("")));
+          return;
+        }
+        Row r{};
+        r.t = ww.t - t_start;
+        r.eps_a = (H0 - b.h()) / H0;
+        r.eps_v = (b.h() * b.w() - A0) / A0;
+        r.eps_l = (b.w() - W0) / W0;
+        r.sigma1 = acc_s1 / double(acc_n);
+        r.sigma3 = acc_s3 / double(acc_n);
+        acc_s1 = acc_s3 = 0;
+        acc_n = 0;
+        r.q = r.sigma1 - r.sigma3;
+        r.p = 0.5 * (r.sigma1 + r.sigma3);
+        const std::vector<ContactRecord> cs = ww.contact_records(true);
+        const measure::Box box{b.xl, b.xr, b.yb, b.yt};
+        // rolling torques make the average stress non-symmetric: take its symmetric part
+        const measure::StressInvariants inv =
+            measure::invariants(measure::average_stress(cs, box.area(), true, true));
+        r.lw_s1 = inv.s1;
+        r.lw_s2 = inv.s2;
+        r.lw_angle = inv.angle_deg;
+        r.porosity = measure::porosity(ww.g, box);
+        std::size_t nc = 0, ns = 0;
+        double ov = 0, lev = 0;
+        for (const auto& c : cs)
+          if (!c.is_wall()) {
+            ++nc;
+            ns += c.slipping;
+            const double ri = ww.g.r[std::size_t(c.i)], rj = ww.g.r[std::size_t(c.j)];
+            const double rh = 2.0 * ri * rj / (ri + rj);  // the lever radius of eq. 4.6 (contact law)
+            ov += c.delta / rh;
+            lev += shifted_normal_lever(spec.grain_contact.rolling.psi, rh, c.delta) / rh;
+          }
+        r.overlap_ratio = nc ? ov / double(nc) : 0.0;
+        r.rolling_lever = nc ? lev / double(nc) : 0.0;
+        r.coordination = 2.0 * double(nc) / double(ww.n_grains());
+        r.sliding_fraction = nc ? double(ns) / double(nc) : 0.0;
+        r.inertial_number = r.sigma3 > 0 ? spec.strain_rate * res.d_mean * std::sqrt(rc.density / r.sigma3)
+                                         : std::nan("");
+        r.kinetic_energy = ww.kinetic_energy();
+        r.rotational_energy = 0;
+        for (std::size_t i = 0; i < ww.n_grains(); ++i) {
+          // spin at the integer step, as World::kinetic_energy takes it
+          const double om = ww.g.omega[i] + 0.5 * ww.dt * ww.g.torque[i] * ww.g.inv_i[i];
+          r.rotational_energy += 0.5 * ww.g.inertia[i] * om * om;
+        }
+        res.rows.push_back(r);
+        if (r.q > q_best) {
+          q_best = r.q;
+          res.peak = take_snapshot(ww, r.eps_a, r.q);
+        }
+        if (per_snap && k % per_snap == 0) res.extra.push_back(take_snapshot(ww, r.eps_a, r.q));
+        if (r.eps_a >= spec.max_axial_strain) {
+          done = true;
+          res.end = take_snapshot(ww, r.eps_a, r.q);
+        }
+      });
+      check_flags(f, "shearing");
+      if (!res.rows.empty()) {
+        const Row& r = res.rows.back();
+        say(fmt::format("{}: eps_a = {:.4f}, q = {:.1f} kPa, sigma3 = {:.1f} kPa, eps_v = {:+.4f}, {:.0f} steps/s",
+                        spec.name, r.eps_a, r.q / 1e3, r.sigma3 / 1e3, r.eps_v,
+                        double(w.step) / std::chrono::duration<double>(clock::now() - t0).count()));
+      }
+    }
+    res.shear_steps = w.step - step_start;
+  });
+  res.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace dem2d::biaxial

@@ -1,0 +1,106 @@
+// One conventional biaxial compression test (CBCT, thesis 3.7, Fig. 3.17) on a prepared
+// sample: friction switched on (Table 3.3, stick-slip, shifted-normal rolling resistance),
+// isotropic consolidation from the preparation pressure to sigma_3 on four servo-controlled
+// walls, then the platens move towards each other at a constant speed while the lateral walls
+// hold sigma_3. Everything the report needs is recorded here; nothing is written to disk.
+#pragma once
+#include "contact/contact_params.hpp"
+#include "sample/isotropic_compression.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dem2d::biaxial {
+
+// Thesis Table 3.3 with the stick-slip law (mu_s 0.5, mu_k 0.4) and the shifted-normal
+// rolling resistance psi = 0.5 (thesis eq. 4.5-4.6, used from chapter 4 on).
+ContactParams table_3_3_contact();
+// The walls: Table 3.3 stiffness and damping, frictionless and without rolling resistance
+// (rigid smooth platens and lateral walls, so sigma_1 and sigma_3 stay the principal stresses
+// the walls measure). The thesis does not say; this is our choice.
+ContactParams smooth_wall_contact();
+
+struct TestSpec {
+  std::string name;              // e.g. "s3_100kPa"
+  double sigma3 = 100e3;         // [Pa] confining stress held by the lateral walls
+  double strain_rate = 0.3;      // [1/s] platen closing speed / height at the start of shearing
+  double max_axial_strain = 0.2;
+  double eps = 0.1;              // dt = eps sqrt(m_min / kn) (thesis eq. 2.27)
+  double record_every = 2.5e-4;  // axial strain between two recorded rows
+  ContactParams grain_contact = table_3_3_contact();
+  ContactParams wall_contact = smooth_wall_contact();
+  // Consolidation to sigma_3 (friction on): every wall within stress_tolerance of sigma_3 and
+  // the unbalanced force ratio below unbalanced_tolerance, within max_consolidation_time.
+  double stress_tolerance = 0.01, unbalanced_tolerance = 1e-3;
+  double max_consolidation_time = 3.0;  // [s] simulated
+  // Speed cap of the servo walls during the consolidation, from an inertial number (the
+  // walls close at most at eps_dot = I / (d_mean sqrt(rho / sigma_3)), as the preparation).
+  double consolidation_inertial_number = 1e-3;
+  // Keep a copy of the grains every this much axial strain (0: none; peak and end are kept
+  // anyway).
+  double snapshot_every = 0.0;
+};
+
+// One recorded row. Stresses are compression positive [Pa]; the wall stresses are the mean
+// over the steps since the previous row (the per-step loads are noisy at the grain scale).
+struct Row {
+  double t;          // time since the start of shearing [s]
+  double eps_a;      // axial strain (H0 - H) / H0
+  double eps_v;      // volumetric strain (A - A0) / A0, dilation positive (as thesis Fig. 3.20)
+  double eps_l;      // lateral strain (W - W0) / W0, extension positive
+  double sigma1;     // platens: mean of |F_y| of top and bottom over the current width
+  double sigma3;     // lateral walls: mean of |F_x| of left and right over the current height
+  double q, p;       // sigma1 - sigma3, (sigma1 + sigma3) / 2
+  double lw_s1, lw_s2, lw_angle;  // Love-Weber stress of the sample (thesis eq. 4.7) at the row
+  double porosity;
+  double coordination;      // Z = 2 Nc / N (grain-grain contacts)
+  double sliding_fraction;  // grain-grain contacts that slipped in the step of the row
+  double inertial_number;   // eps_dot d_mean sqrt(rho / sigma3), measured sigma3
+  double kinetic_energy;    // [J/m]
+  double rotational_energy; // the part of it in rotation, sum I omega^2 / 2 [J/m]
+  double overlap_ratio;     // mean delta / r_h over grain-grain contacts (r_h harmonic mean radius)
+  double rolling_lever;     // mean lambda / r_h of eq. 4.6 over those contacts
+};
+// Column names of Row, in order (HDF5 "columns" attribute, text headers).
+const std::vector<std::string>& row_columns();
+std::vector<double> row_values(const Row& r);
+
+// The grains at one moment (rotation pictures) and the box of the four walls.
+struct Snapshot {
+  double eps_a = 0, q = 0;
+  std::vector<double> x, y, r, rot_accum;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+};
+
+struct Consolidation {
+  double sim_time = 0;          // [s]
+  long long steps = 0;
+  double unbalanced = 0;
+  double width = 0, height = 0; // box at the start of shearing [m]
+  double porosity = 0, coordination = 0;
+  double sigma_walls[4] = {0, 0, 0, 0};  // left, right, bottom, top [Pa]
+};
+
+struct TestResult {
+  TestSpec spec;
+  std::size_t grains = 0;
+  double dt = 0, dt_critical = 0;
+  double d_mean = 0, density = 0;
+  Consolidation consolidation;
+  std::vector<Row> rows;
+  Snapshot peak, end;             // at the row of largest q, and at the end of the test
+  std::vector<Snapshot> extra;    // every snapshot_every
+  long long shear_steps = 0;
+  double wall_s = 0;              // consolidation and shearing
+};
+
+// Progress: called about every 5 s of wall time with a one-line status.
+using Progress = std::function<void(const std::string&)>;
+
+// Runs one test. Single-threaded when the caller has set omp_set_num_threads(1).
+// Throws InputError (consolidation not reached, bad spec) or InstabilityError.
+TestResult run_test(const sample::Prepared& sample, const TestSpec& spec,
+                    const Progress& progress = nullptr);
+
+}  // namespace dem2d::biaxial
