@@ -4,6 +4,7 @@
 // sample/isotropic_compression.hpp) and writes it with its recipe (sample/sample_file.hpp).
 // The recipe is the defaults, then the recipe file, then the options given, then --set.
 #include "cli/commands.hpp"
+#include "cli/threads_option.hpp"
 #include "sample/isotropic_compression.hpp"
 #include "sample/sample_file.hpp"
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@ namespace dem2d::cli {
 namespace {
 
 struct PrepareArgs {
+  int threads = 1;
   std::string recipe_file, out = "sample.h5", placement;
   std::vector<std::string> sets;
   bool quiet = false;
@@ -57,7 +59,9 @@ void add_prepare(CLI::App& app) {
   sub->add_option("--set", a->sets, "any recipe key, e.g. --set mu_s=0 --set stress_tolerance=0.005")->take_all();
   sub->add_option("--out,-o", a->out, "sample file to write (.h5; an .xdmf is written beside it)");
   sub->add_flag("--quiet,-q", a->quiet, "no progress line on stderr (the summary is still printed)");
+  add_threads_option(sub, a->threads);
   sub->callback([a]() {
+    apply_threads(a->threads);
     sample::Recipe r;
     if (!a->recipe_file.empty()) r = sample::read_recipe_toml(a->recipe_file, r);
     // Options over the file: each given option as a one-line recipe, read by the same parser.

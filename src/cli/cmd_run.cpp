@@ -1,6 +1,7 @@
 // dem2d run SCENE.toml [--out FILE.h5] [--set key=value ...] [--checkpoint-every T]
 // dem2d run --resume FILE.h5
 #include "cli/commands.hpp"
+#include "cli/threads_option.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_toml.hpp"
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@ namespace dem2d::cli {
 
 namespace {
 struct RunArgs {
+  int threads = 1;
   std::string scene, out, resume;
   std::vector<std::string> sets;
   double checkpoint_every = -1;
@@ -36,7 +38,9 @@ void add_run(CLI::App& app) {
   sub->add_option("--checkpoint-every", args->checkpoint_every, "write restartable state every T seconds of simulated time");
   sub->add_option("--resume", args->resume, "continue the run whose output (with a checkpoint) is this HDF5 file");
   sub->add_flag("--quiet,-q", args->quiet, "no progress line or summary");
+  add_threads_option(sub, args->threads);
   sub->callback([args]() {
+    apply_threads(args->threads);
     install_signal_handlers();
     RunOptions opt;
     opt.quiet = args->quiet;

@@ -3,6 +3,7 @@
 // failure); with --sweep, over a ladder of steps, writing reports/verification/:
 // summary.json, work-precision figure, observed orders, report.md.
 #include "cli/commands.hpp"
+#include "cli/threads_option.hpp"
 #include "plot/pictures.hpp"
 #include "verification/case.hpp"
 #include "verification/stability_study.hpp"
@@ -20,6 +21,7 @@ namespace dem2d::cli {
 namespace {
 
 struct VerifyArgs {
+  int threads = 1;
   std::vector<std::string> cases;
   bool sweep = false;
   std::string out = std::string(DEM2D_SOURCE_DIR) + "/reports/verification";
@@ -89,7 +91,9 @@ void add_verify(CLI::App& app) {
   sub->add_option("--out", a->out, "report folder for --sweep");
   sub->add_flag("--list", a->list, "list the cases");
   sub->add_flag("--stability", a->stability, "run the stability study (stiff and extreme cases) and write stability.md to --out");
+  add_threads_option(sub, a->threads);
   sub->callback([a]() {
+    apply_threads(a->threads);
     if (a->stability) {
       verify::write_stability_report(a->out);
       return;

@@ -426,8 +426,10 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
   fmt::format_to(o, "| grains | {} | more than 4000 | 3.7 |\n\n", S.grains.size());
   fmt::format_to(o,
                  "Envelope fits: least squares of t = (s1 - s3)/2 on s = (s1 + s3)/2 (GSL gsl_fit_linear), "
-                 "sin phi = slope, c = intercept / cos phi; peak: R^2 = {:.4f}, standard error of phi {:.2f} deg and "
-                 "of c {:.2f} kPa; residual: R^2 = {:.4f}, {:.2f} deg, {:.2f} kPa.\n\n",
+                 "sin phi = slope, c = intercept / cos phi; peak: R^2 = {:.4f}, standard error of phi {:.2g} deg and "
+                 "of c {:.2g} kPa; residual: R^2 = {:.4f}, {:.2g} deg, {:.2g} kPa. Three circles leave one degree "
+                 "of freedom, so these standard errors say how straight the three points lie, not how far "
+                 "another sample would move them (the rate and time-step checks below say more).\n\n",
                  R.peak.r2, R.peak.phi_se_deg, R.peak.c_se / 1e3, R.residual.r2, R.residual.phi_se_deg,
                  R.residual.c_se / 1e3);
 
@@ -611,7 +613,7 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
                    "% of strain (at most {:.0f} % of q_res across the window) with a standard deviation of {:.1f} to "
                    "{:.1f} kPa: {}. Once a shear band carries the deformation the platen load reflects that band, "
                    "some grains wide, so the residual values of a 2D sample fluctuate more than the "
-                   "peak; the residual envelope's fit has R^2 = {:.3f} and a standard error of phi of {:.2f} "
+                   "peak; the residual envelope's fit has R^2 = {:.3f} and a standard error of phi of {:.2g} "
                    "deg.\n\n",
                    R.residual.phi_deg, R.residual.c / 1e3, R.phi_res_c0, dphic, pr.first, pr.second,
                    100 * R.residual_window, sl.first, sl.second, 100 * worst, sd.first, sd.second,

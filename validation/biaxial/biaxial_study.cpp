@@ -436,8 +436,10 @@ int run_study(const StudyOptions& opt) {
   const Plan plan = plan_for(opt.size);
   R.residual_window = plan.residual_window;
 
-  // The preparation is one run; let it use the threads the tests will use.
-  omp_set_num_threads(opt.jobs);
+  // The preparation runs on one thread: at a few thousand grains two OpenMP threads gain
+  // little on free cores and lose up to 16x when another process holds a core
+  // (cli/threads_option.hpp); the sample is the same bits on any thread count.
+  omp_set_num_threads(1);
   R.sample = get_sample(plan.recipe, opt.out + "/sample.h5", opt, R.sample_reused, R.prep_wall_s);
   const bool full = opt.size == "full";
   const Plan smoke_plan = plan_for("smoke");
