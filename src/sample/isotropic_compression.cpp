@@ -1,4 +1,5 @@
 #include "sample/isotropic_compression.hpp"
+#include "scene/single_group_scene.hpp"
 
 #include "measure/packing.hpp"
 #include "sample/placement.hpp"
@@ -107,28 +108,15 @@ Layout lay_out(const Recipe& rc) {
 }
 
 Scene make_scene(const Recipe& rc, const Layout& L, double v_side, double v_cap) {
-  Scene s;
-  s.source_file = "(isotropic compression)";
-  s.title = "isotropic compression";
-  s.gravity = Vec2::Zero();  // thesis 3.7: without gravity
-  s.tangential = TangentialLawKind::visco_elastic;
-  s.rolling = RollingLawKind::none;
-  s.clip_normal = true;
-  MaterialSpec m;
-  m.name = "grain";
-  m.density = rc.density;
-  m.contact = rc.contact;
-  s.materials.push_back(m);
-  GroupSpec g;
-  g.name = "grains";
-  g.material = "grain";
-  s.groups.push_back(g);
-  for (std::size_t k = 0; k < L.x.size(); ++k) {
-    GrainSpec gs;
-    gs.x = L.x[k]; gs.y = L.y[k]; gs.r = L.r[k];
-    gs.group = "grains";
-    s.grains.inline_grains.push_back(gs);
-  }
+  Grains g;  // the layout at rest
+  g.resize(L.x.size());
+  g.x = L.x;
+  g.y = L.y;
+  g.r = L.r;
+  // thesis 3.7: without gravity, mu = 0 (rc.contact) for a dense sample
+  Scene s = single_group_scene({"(isotropic compression)", "isotropic compression", "grain", rc.density, rc.contact,
+                                TangentialLawKind::visco_elastic, RollingLawKind::none},
+                               g);
   // Segments reach 3 dmax past each corner, so the corners stay closed while the walls move
   // in by up to that much beyond the other walls' ends (they move in by far less: the side
   // walls' ends stay outside the top and bottom walls and vice versa).

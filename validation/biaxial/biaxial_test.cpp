@@ -1,4 +1,5 @@
 #include "validation/biaxial/biaxial_test.hpp"
+#include "scene/single_group_scene.hpp"
 
 #include "contact/rolling_shifted_normal.hpp"
 #include "measure/packing.hpp"
@@ -131,30 +132,10 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   res.d_mean = 0.5 * (rc.dmin + rc.dmax);
 
   // --- scene: the prepared grains, Table 3.3 friction, four servo walls at sigma_3
-  Scene s;
-  s.source_file = "(biaxial " + spec.name + ")";
-  s.title = "biaxial compression " + spec.name;
-  s.gravity = Vec2::Zero();  // Table 3.3: g = 0
-  s.tangential = TangentialLawKind::stick_slip;
-  s.rolling = RollingLawKind::shifted_normal;
-  s.clip_normal = true;
-  MaterialSpec m;
-  m.name = "sand";
-  m.density = rc.density;
-  m.contact = spec.grain_contact;
-  s.materials.push_back(m);
-  GroupSpec gr;
-  gr.name = "grains";
-  gr.material = "sand";
-  s.groups.push_back(gr);
-  const Grains& g0 = smp.grains;
-  for (std::size_t k = 0; k < g0.size(); ++k) {
-    GrainSpec gs;
-    gs.x = g0.x[k]; gs.y = g0.y[k]; gs.r = g0.r[k];
-    gs.vx = g0.vx[k]; gs.vy = g0.vy[k]; gs.omega = g0.omega[k]; gs.theta = g0.theta[k];
-    gs.group = "grains";
-    s.grains.inline_grains.push_back(gs);
-  }
+  // Table 3.3 with g = 0, stick-slip and shifted-normal rolling resistance
+  Scene s = single_group_scene({"(biaxial " + spec.name + ")", "biaxial compression " + spec.name, "sand", rc.density,
+                                spec.grain_contact, TangentialLawKind::stick_slip, RollingLawKind::shifted_normal},
+                               smp.grains);
   const BoxGeom b0 = box_of(smp.walls);
   // Lateral walls reach 3 dmax past the platens (which only move inwards); the platens reach
   // one sample width past the lateral walls, which move out as the sample bulges and dilates
