@@ -148,16 +148,16 @@ double servo_gain(const ContactParams& c, double dt) {
   return 0.5 / (1.0 + beta);
 }
 
-WallSpec box_wall_spec(int k, const Vec2& a, const Vec2& b, const Recipe& r, double max_speed,
-                       double alpha) {
+WallSpec box_servo_wall(int k, const Vec2& a, const Vec2& b, const ContactParams& contact, double target_stress,
+                        double max_speed, double alpha) {
   static const Vec2 inward[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   WallSpec w;
   w.name = box_wall_name(k);
   w.a = a;
   w.b = b;
-  w.contact = r.contact;
+  w.contact = contact;
   w.motion = WallMotionKind::servo;
-  w.servo.target_stress = r.pressure;
+  w.servo.target_stress = target_stress;
   w.servo.direction = inward[k];
   w.servo.alpha = alpha;
   w.servo.max_speed = max_speed;
@@ -166,6 +166,11 @@ WallSpec box_wall_spec(int k, const Vec2& a, const Vec2& b, const Recipe& r, dou
   if (k == wall_left || k == wall_right) w.servo.between = {"bottom", "top"};
   else w.servo.between = {"left", "right"};
   return w;
+}
+
+WallSpec box_wall_spec(int k, const Vec2& a, const Vec2& b, const Recipe& r, double max_speed,
+                       double alpha) {
+  return box_servo_wall(k, a, b, r.contact, r.pressure, max_speed, alpha);
 }
 
 void validate(const Recipe& r) {

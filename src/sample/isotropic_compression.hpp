@@ -100,6 +100,9 @@ std::string summary(const Prepared& p);
 // (ServoSpec::between), contact r.contact. Used by the builder and by load_sample.
 WallSpec box_wall_spec(int k, const Vec2& a, const Vec2& b, const Recipe& r, double max_speed,
                        double alpha = 0.5);
+// The same for any contact and target stress (the studies' consolidation and lateral walls).
+WallSpec box_servo_wall(int k, const Vec2& a, const Vec2& b, const ContactParams& contact, double target_stress,
+                        double max_speed, double alpha = 0.5);
 
 // Servo gain (ServoSpec::alpha) that keeps the wall control stable with damped contacts.
 // The servo rule (walls/wall_motion.hpp) assumes the wall load responds to the wall motion

@@ -72,21 +72,9 @@ double wall_stress(const Wall& w, const std::vector<Wall>& all) {
   return -w.force.dot(w.servo.direction) / servo_loaded_length(w, all);
 }
 
+// A servo wall at sigma_3 (the alpha is set once dt is known, below).
 WallSpec servo_wall(int k, const Vec2& a, const Vec2& b, const TestSpec& s, double cap) {
-  static const Vec2 inward[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  WallSpec w;
-  w.name = sample::box_wall_name(k);
-  w.a = a;
-  w.b = b;
-  w.contact = s.wall_contact;
-  w.motion = WallMotionKind::servo;
-  w.servo.target_stress = s.sigma3;
-  w.servo.direction = inward[k];
-  w.servo.max_speed = cap;
-  // the loaded length of a lateral wall is the current sample height, of a platen the width
-  if (k == wall_left || k == wall_right) w.servo.between = {"bottom", "top"};
-  else w.servo.between = {"left", "right"};
-  return w;
+  return sample::box_servo_wall(k, a, b, s.wall_contact, s.sigma3, cap);
 }
 
 
