@@ -11,6 +11,12 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 
 namespace dem2d::cli {
 
@@ -57,9 +63,14 @@ void add_bench(CLI::App& app) {
       auto none = [](const World&) {};
       for (long long k = 0; k < settle; ++k) S::step(w, none);
       rebuilds0 = w.rebuilds;
+      // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed steps are
+      // counted (instruction counts do not depend on the load of the machine); outside
+      // valgrind these are a few no-op instructions.
+      CALLGRIND_START_INSTRUMENTATION;
       const auto t0 = std::chrono::steady_clock::now();
       for (long long k = 0; k < a->steps; ++k) S::step(w, none);
       wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      CALLGRIND_STOP_INSTRUMENTATION;
     });
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
