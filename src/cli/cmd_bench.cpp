@@ -8,6 +8,7 @@
 #include "world/step.hpp"
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdint>
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -21,6 +22,17 @@
 namespace dem2d::cli {
 
 namespace {
+// FNV-1a over the bytes of the grain state: equal hashes mean equal bits, so a change of the
+// step can be checked for bit identity against an older binary (`--json`, "state_hash").
+std::uint64_t state_hash(const World& w) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto* v : {&w.g.x, &w.g.y, &w.g.vx, &w.g.vy, &w.g.omega, &w.g.fx, &w.g.fy, &w.g.torque}) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v->data());
+    for (std::size_t k = 0; k < v->size() * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+  }
+  return h;
+}
+
 struct BenchArgs {
   int n = 4500;
   long long steps = 2000;
@@ -81,9 +93,9 @@ void add_bench(CLI::App& app) {
     if (a->json)
       fmt::print("{{\"ns_per_particle_step\": {:.4f}, \"contacts_per_particle\": {:.4f}, \"rebuilds\": {}, "
                  "\"threads\": {}, \"peak_rss_mb\": {:.1f}, \"n\": {}, \"steps\": {}, \"model\": \"{}\", "
-                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\"}}\n",
+                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\"}}\n",
                  ns, cpp, w.rebuilds - rebuilds0, a->threads, rss_mb, w.n_grains(), a->steps, a->model,
-                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk");
+                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w));
     else
       fmt::print("{} grains, {} steps, model {}, {} thread(s): {:.2f} ns per particle-step; {:.3f} contacts and "
                  "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain)\n",
