@@ -2,6 +2,10 @@
 // still enters the OpenMP runtime (about a microsecond per loop), which a scene of one or
 // two grains would pay several times a step; here a short loop is a plain loop.
 // Each index writes only its own slots, so the result does not depend on the thread count.
+// Inside the parallel region each thread calls its own copy of the body: the shared body is
+// reached through a pointer, and as far as the compiler knows any store in the loop may
+// change it, so it reloaded every captured pointer each iteration; a local copy whose
+// address never escapes keeps them in registers.
 #pragma once
 #include <cstddef>
 
@@ -13,8 +17,12 @@ inline bool parallel_worth(std::size_t n) { return n >= 2048; }
 template <class Body>
 inline void parallel_for(std::size_t n, Body&& body) {
   if (parallel_worth(n)) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) body(k);
+#pragma omp parallel
+    {
+      auto b = body;
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) b(k);
+    }
   } else {
     for (std::size_t k = 0; k < n; ++k) body(k);
   }
@@ -25,8 +33,12 @@ template <class Body>
 inline int parallel_any(std::size_t n, Body&& body) {
   int flag = 0;
   if (parallel_worth(n)) {
-#pragma omp parallel for schedule(static) reduction(| : flag)
-    for (std::size_t k = 0; k < n; ++k) flag |= body(k);
+#pragma omp parallel reduction(| : flag)
+    {
+      auto b = body;
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) flag |= b(k);
+    }
   } else {
     for (std::size_t k = 0; k < n; ++k) flag |= body(k);
   }
@@ -38,8 +50,12 @@ template <class Body>
 inline double parallel_max(std::size_t n, Body&& body) {
   double m = 0.0;
   if (parallel_worth(n)) {
-#pragma omp parallel for schedule(static) reduction(max : m)
-    for (std::size_t k = 0; k < n; ++k) { const double v = body(k); m = v > m ? v : m; }
+#pragma omp parallel reduction(max : m)
+    {
+      auto b = body;
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) { const double v = b(k); m = v > m ? v : m; }
+    }
   } else {
     for (std::size_t k = 0; k < n; ++k) { const double v = body(k); m = v > m ? v : m; }
   }

@@ -193,6 +193,7 @@ void Simulation::load_checkpoint(h5::File& f) {
   auto wg = f.read_ints(c + "/wall_grain"), wi = f.read_ints(c + "/wall_index");
   w.wgrain.assign(wg.begin(), wg.end()); w.wwall.assign(wi.begin(), wi.end());
   w.cw.resize(w.wgrain.size(), w.has_history(), w.has_rolling());
+  index_walls(w);
   if (w.has_history()) w.cw.ds = f.read_doubles(c + "/wall_ds");
   w.wpx.assign(w.wgrain.size(), 0.0); w.wpy.assign(w.wgrain.size(), 0.0);
   auto pp = f.read_doubles(c + "/pair_params");

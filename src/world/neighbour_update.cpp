@@ -36,6 +36,13 @@ void index_pairs(World& w) {
     w.cg.param[p] = w.material[w.pairs.i[p]] * w.n_materials + w.material[w.pairs.j[p]];
 }
 
+void index_walls(World& w) {
+  const std::size_t n = w.n_grains();
+  w.wall_offset.assign(n + 1, 0);
+  for (index_t k : w.wgrain) ++w.wall_offset[std::size_t(k) + 1];
+  for (std::size_t k = 0; k < n; ++k) w.wall_offset[k + 1] += w.wall_offset[k];
+}
+
 void rebuild_pairs(World& w) {
   const bool hist = w.has_history(), roll = w.has_rolling();
   const std::size_t n = w.n_grains();
@@ -72,6 +79,7 @@ void rebuild_pairs(World& w) {
     }
   }
   w.cw.resize(w.wgrain.size(), hist, roll);
+  index_walls(w);
   w.wpx.assign(w.wgrain.size(), 0.0); w.wpy.assign(w.wgrain.size(), 0.0);
   if (hist) {
     std::vector<std::uint64_t> keys(w.wgrain.size());

@@ -12,5 +12,8 @@ bool needs_rebuild(const World& w, double d2max);
 void rebuild_pairs(World& w);
 // The gather index and the per-pair parameter index of the current pair list.
 void index_pairs(World& w);
+// wall_offset of the current (grain-sorted) grain-wall list, so the per-grain gather adds
+// a grain's wall contacts itself.
+void index_walls(World& w);
 
 }  // namespace dem2d

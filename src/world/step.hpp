@@ -78,18 +78,23 @@ struct Stepper {
   // velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2 (eq. 2.20) of every grain; returns the
   // largest squared displacement since the last rebuild.
   static double pack(World& w) {
-    Grains& g = w.g;
+    const Grains& g = w.g;
     const std::size_t n = g.size();
     const double h = 0.5 * w.dt;
     HotGrain* hot = w.hot.data();
-    return parallel_max(n, [&](std::size_t k) {
+    const double *x = g.x.data(), *y = g.y.data(), *r = g.r.data();
+    const double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
+    const double *ax = w.ax.data(), *ay = w.ay.data(), *al = w.alpha.data();
+    const double *xr = w.x_ref.data(), *yr = w.y_ref.data();
+    const index_t* mat = w.material.data();
+    return parallel_max(n, [=](std::size_t k) __attribute__((always_inline)) {
       HotGrain& o = hot[k];
-      o.x = g.x[k]; o.y = g.y[k]; o.r = g.r[k];
-      o.vx = g.vx[k] + w.ax[k] * h;
-      o.vy = g.vy[k] + w.ay[k] * h;
-      o.w = g.omega[k] + w.alpha[k] * h;
-      o.mat = w.material[k];
-      const double dx = o.x - w.x_ref[k], dy = o.y - w.y_ref[k];
+      o.x = x[k]; o.y = y[k]; o.r = r[k];
+      o.vx = vx[k] + ax[k] * h;
+      o.vy = vy[k] + ay[k] * h;
+      o.w = om[k] + al[k] * h;
+      o.mat = mat[k];
+      const double dx = o.x - xr[k], dy = o.y - yr[k];
       return dx * dx + dy * dy;
     });
   }
@@ -102,13 +107,13 @@ struct Stepper {
     const HotGrain* hot = w.hot.data();
     ContactArrays& c = w.cg;
     const ContactParams* table = w.pair_params.data();
-    // raw pointers: the byte store of `slip` may alias anything, which would make the
-    // compiler reload every vector's data pointer after it
+    // raw pointers: stores through them cannot alias the pointers themselves (no byte
+    // stores here, see ContactArrays::slip), so nothing is reloaded per pair
     double* fn = c.fn.data(); double* ft = c.ft.data(); double* dl = c.delta.data();
     double* nxs = c.nx.data(); double* nys = c.ny.data();
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
-    PairForce* force = c.force.data();
-    std::uint8_t* slip = c.slip.data();
+    SideForce* force = c.force.data();
+    std::int32_t* slip = c.slip.data();
     const std::int32_t* param = c.param.data();
     const int flag = parallel_any(np, [=](std::size_t p) __attribute__((always_inline)) {
       const HotGrain& a = hot[pi[p]];
@@ -118,13 +123,16 @@ struct Stepper {
       if (!detail::pair_kernel<Model>(table[param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w,
                                       b.vx, b.vy, b.w, dt, dsa ? dsa + p : nullptr, lim, f, r)) {
         fn[p] = ft[p] = dl[p] = 0.0;
-        force[p] = PairForce{0, 0, 0, 0};
+        force[2 * p] = SideForce{0, 0, 0};
+        force[2 * p + 1] = SideForce{0, 0, 0};
         slip[p] = 0;
         return 0;
       }
       fn[p] = r.fn; ft[p] = r.ft; dl[p] = r.delta; nxs[p] = r.nx; nys[p] = r.ny;
-      // force on i: -Fn n + Ft s; eq. 2.14: both grains turn the same way
-      force[p] = PairForce{-r.fn * r.nx - r.ft * r.ny, -r.fn * r.ny + r.ft * r.nx, a.r * r.ft, b.r * r.ft};
+      // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
+      const double fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
+      force[2 * p] = SideForce{fx, fy, a.r * r.ft};
+      force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft};
       slip[p] = r.slip;
       return f;
     });
@@ -157,32 +165,46 @@ struct Stepper {
     bad |= flag | wflag;
   }
 
-  // Stage 4: forces and torques per grain, body forces, wall loads.
+  // Stage 4: forces and torques per grain (its pairs in ascending pair order, then its body
+  // force, then its walls in ascending wall order), and wall loads. With rolling resistance
+  // the same pass counts each grain's touching contacts and predicts its spin at the end of
+  // the step under every other torque (inputs of stage 5).
   static void gather(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
     const std::uint32_t* off = w.by_grain.offset.data();
     const std::uint32_t* ent = w.by_grain.entry.data();
-    const PairForce* pf = w.cg.force.data();
+    const SideForce* sf = w.cg.force.data();
+    const std::uint32_t* woff = w.wall_offset.data();
+    const double* wfx = w.cw.fx.data(); const double* wfy = w.cw.fy.data(); const double* wti = w.cw.ti.data();
     const bool body = !w.body_ax.empty();
+    const double* bax = w.body_ax.data(); const double* bay = w.body_ay.data(); const double* mass = g.mass.data();
     double* gfx = g.fx.data(); double* gfy = g.fy.data(); double* gt = g.torque.data();
-    parallel_for(n, [=, &w, &g](std::size_t k) __attribute__((always_inline)) {
-      double fx = 0, fy = 0, t = 0;
+    constexpr bool roll = Model::Rolling::active;
+    if constexpr (roll) { w.inv_i_roll.resize(n); w.roll_contacts.resize(n); }
+    double* wp = roll ? w.inv_i_roll.data() : nullptr;      // predicted spin
+    double* zr = roll ? w.roll_contacts.data() : nullptr;   // touching contacts
+    const double* fn = w.cg.fn.data(); const double* wfn = w.cw.fn.data();
+    const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
+    const double dt = w.dt;
+    parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
+      double fx = 0, fy = 0, t = 0, z = 0;
       for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-        // branch-free: the side bit picks the sign of the force and which torque applies
-        const std::uint32_t side = ent[e] & 1u;
-        const double* f = &pf[ent[e] >> 1].fx;
-        const double sgn = 1.0 - 2.0 * double(side);
-        fx += sgn * f[0]; fy += sgn * f[1]; t += f[2 + side];
+        const SideForce& f = sf[ent[e]];
+        fx += f.fx; fy += f.fy; t += f.t;
+        if constexpr (roll) z += fn[ent[e] >> 1] > 0.0 ? 1.0 : 0.0;
       }
-      if (body) { fx += g.mass[k] * w.body_ax[k]; fy += g.mass[k] * w.body_ay[k]; }
+      if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
+      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
+        fx += wfx[q]; fy += wfy[q]; t += wti[q];
+        if constexpr (roll) z += wfn[q] > 0.0 ? 1.0 : 0.0;
+      }
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
+      if constexpr (roll) { wp[k] = omega[k] + t * inv_i[k] * dt; zr[k] = z; }
     });
     for (auto& wl : w.walls) { wl.force.setZero(); wl.moment_a = 0.0; wl.n_contacts = 0; }
     const ContactArrays& cw = w.cw;
     for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
-      const index_t i = w.wgrain[p];
-      g.fx[i] += cw.fx[p]; g.fy[i] += cw.fy[p]; g.torque[i] += cw.ti[p];
       Wall& wl = w.walls[w.wwall[p]];
       if (cw.fn[p] > 0 || cw.ft[p] != 0) {
         wl.force.x() -= cw.fx[p]; wl.force.y() -= cw.fy[p];
@@ -197,57 +219,64 @@ struct Stepper {
     }
   }
 
-  // Stage 5: rolling resistance from the spins predicted under every other torque.
+  // Stage 5: rolling resistance from the spins predicted under every other torque (stage 4).
   static void rolling(World& w) {
     if constexpr (Model::Rolling::active) {
       Grains& g = w.g;
       const std::size_t n = g.size();
-      std::vector<double>& wp = w.inv_i_roll;  // predicted spin at the end of the step
-      wp.resize(n);
-      for (std::size_t k = 0; k < n; ++k) wp[k] = g.omega[k] + g.torque[k] * g.inv_i[k] * w.dt;
-      ContactArrays& c = w.cg;
       const std::size_t np = w.pairs.size();
+      const double* wp = w.inv_i_roll.data();
       // Each of a grain's z rolling contacts may use only 1/z of the torque that stops its
       // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
       // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
-      std::vector<double>& zr = w.roll_contacts;
-      zr.assign(n, 0.0);
-      for (std::size_t p = 0; p < np; ++p)
-        if (c.fn[p] > 0.0) { zr[w.pairs.i[p]] += 1.0; zr[w.pairs.j[p]] += 1.0; }
-      for (std::size_t p = 0; p < w.wgrain.size(); ++p)
-        if (w.cw.fn[p] > 0.0) zr[w.wgrain[p]] += 1.0;
-      parallel_for(np, [&](std::size_t p) {
-        if (c.fn[p] <= 0.0) { c.troll[p] = 0.0; return; }
-        const index_t i = w.pairs.i[p], j = w.pairs.j[p];
+      const double* zr = w.roll_contacts.data();
+      ContactArrays& c = w.cg;
+      const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
+      const HotGrain* hot = w.hot.data();
+      const double* fn = c.fn.data(); const double* dl = c.delta.data();
+      const double* inv_i = g.inv_i.data();
+      const ContactParams* table = w.pair_params.data();
+      const std::int32_t* param = c.param.data();
+      double* troll = c.troll.data(); double* ts = c.troll_side.data();
+      const double dt = w.dt;
+      parallel_for(np, [=](std::size_t p) __attribute__((always_inline)) {
+        if (fn[p] <= 0.0) { troll[p] = ts[2 * p] = ts[2 * p + 1] = 0.0; return; }
+        const index_t i = pi[p], j = pj[p];
+        const HotGrain& a = hot[i];
+        const HotGrain& b = hot[j];
         ContactKinematics k{};
-        k.delta = c.delta[p]; k.dt = w.dt;
-        k.r_eff = g.r[i] * g.r[j] / (g.r[i] + g.r[j]); k.r_lever = 2.0 * k.r_eff;
-        k.spin = w.hot[i].w - w.hot[j].w;
+        k.delta = dl[p]; k.dt = dt;
+        k.r_eff = a.r * b.r / (a.r + b.r); k.r_lever = 2.0 * k.r_eff;
+        k.spin = a.w - b.w;
         const double share = zr[i] > zr[j] ? zr[i] : zr[j];
-        const RollingInput in{c.fn[p], wp[i] - wp[j], (g.inv_i[i] + g.inv_i[j]) * share};
-        c.troll[p] = Model::Rolling::torque(w.params(i, j).rolling, k, in);
+        const RollingInput in{fn[p], wp[i] - wp[j], (inv_i[i] + inv_i[j]) * share};
+        const double m = Model::Rolling::torque(table[param[p]].rolling, k, in);
+        troll[p] = m; ts[2 * p] = m; ts[2 * p + 1] = -m;  // equal and opposite
       });
+      // per grain: its pairs in ascending order, then its walls (ascending wall order)
       const std::uint32_t* off = w.by_grain.offset.data();
       const std::uint32_t* ent = w.by_grain.entry.data();
-      parallel_for(n, [&](std::size_t k) {
+      const std::uint32_t* woff = w.wall_offset.data();
+      const index_t* wwall = w.wwall.data();
+      const Wall* walls = w.walls.data();
+      const double* wfn = w.cw.fn.data(); const double* wdl = w.cw.delta.data();
+      double* wtroll = w.cw.troll.data();
+      double* gt = g.torque.data();
+      parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
         double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-          const std::uint32_t p = ent[e] >> 1;
-          t += (ent[e] & 1u) ? -c.troll[p] : c.troll[p];
+        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += ts[ent[e]];
+        double tk = gt[k] + t;
+        for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
+          if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
+          ContactKinematics kin{};
+          kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = hot[k].r; kin.r_lever = hot[k].r;
+          kin.spin = hot[k].w;
+          const RollingInput in{wfn[q], wp[k], inv_i[k] * zr[k]};
+          wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
+          tk += wtroll[q];
         }
-        g.torque[k] += t;
+        gt[k] = tk;
       });
-      ContactArrays& cw = w.cw;
-      for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
-        if (cw.fn[p] <= 0.0) { cw.troll[p] = 0.0; continue; }
-        const index_t i = w.wgrain[p];
-        ContactKinematics k{};
-        k.delta = cw.delta[p]; k.dt = w.dt; k.r_eff = g.r[i]; k.r_lever = g.r[i];
-        k.spin = w.hot[i].w;
-        const RollingInput in{cw.fn[p], wp[i], g.inv_i[i] * zr[i]};
-        cw.troll[p] = Model::Rolling::torque(w.walls[w.wwall[p]].params.rolling, k, in);
-        g.torque[i] += cw.troll[p];
-      }
     }
   }
 
@@ -256,14 +285,19 @@ struct Stepper {
     Grains& g = w.g;
     const std::size_t n = g.size();
     const double dt = w.dt;
-    const int flag = parallel_any(n, [&](std::size_t k) {
-      const double ax = g.fx[k] * g.inv_mx[k], ay = g.fy[k] * g.inv_my[k], al = g.torque[k] * g.inv_i[k];
-      g.vx[k] += ax * dt; g.vy[k] += ay * dt; g.omega[k] += al * dt;
-      g.x[k] += g.vx[k] * dt; g.y[k] += g.vy[k] * dt;
-      const double dth = g.omega[k] * dt;
-      g.theta[k] += dth; g.rot_accum[k] += dth;
-      w.ax[k] = ax; w.ay[k] = ay; w.alpha[k] = al;
-      return int(!std::isfinite(g.x[k] + g.y[k] + g.omega[k]));
+    const double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
+    const double *imx = g.inv_mx.data(), *imy = g.inv_my.data(), *ii = g.inv_i.data();
+    double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
+    double *x = g.x.data(), *y = g.y.data(), *th = g.theta.data(), *rot = g.rot_accum.data();
+    double *wax = w.ax.data(), *way = w.ay.data(), *wal = w.alpha.data();
+    const int flag = parallel_any(n, [=](std::size_t k) __attribute__((always_inline)) {
+      const double ax = fx[k] * imx[k], ay = fy[k] * imy[k], al = tq[k] * ii[k];
+      vx[k] += ax * dt; vy[k] += ay * dt; om[k] += al * dt;
+      x[k] += vx[k] * dt; y[k] += vy[k] * dt;
+      const double dth = om[k] * dt;
+      th[k] += dth; rot[k] += dth;
+      wax[k] = ax; way[k] = ay; wal[k] = al;
+      return int(!std::isfinite(x[k] + y[k] + om[k]));
     });
     bad |= flag;
   }

@@ -23,25 +23,32 @@ struct alignas(64) HotGrain {
   double pad2 = 0;
 };
 
-// What the gather reads of a grain pair: force on i and the torques on both, in one place.
-struct PairForce {
-  double fx, fy, ti, tj;
+// What the gather reads of one side of a grain pair: the force and torque on that grain.
+// Each pair stores two, at 2p (on i) and 2p + 1 (on j), so a gather index entry
+// (p << 1 | side) is the slot itself and the gather is three plain sums per entry, with no
+// sign flips or torque selection (the j side holds -F and its own torque, exactly).
+struct SideForce {
+  double fx, fy, t;
 };
 
 // Per-contact results and history of one pair list (grain-grain, or grain-wall).
 struct ContactArrays {
   std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
   std::vector<double> fx, fy, ti, tj;         // wall contacts: force on the grain, torque
-  std::vector<PairForce> force;               // grain pairs: force on i, torques on i and j
+  std::vector<SideForce> force;               // grain pairs: 2p on i, 2p + 1 on j
   std::vector<double> troll;                  // rolling torque on the first body
+  std::vector<double> troll_side;             // grain pairs: 2p on i (troll), 2p + 1 on j (-troll)
   std::vector<double> ds;                     // tangential spring history (empty if none)
-  std::vector<std::uint8_t> slip;
+  // 1 when slipping. An int, not a byte: a byte store may alias anything, so in the pair
+  // loop it made the compiler reload every captured pointer after it.
+  std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // grain pairs: index into World::pair_params
   void resize(std::size_t n, bool history, bool rolling) {
     for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti, &tj}) v->assign(n, 0.0);
-    force.assign(n, PairForce{0, 0, 0, 0});
+    force.assign(2 * n, SideForce{0, 0, 0});
     param.assign(n, 0);
     troll.assign(rolling ? n : 0, 0.0);
+    troll_side.assign(rolling ? 2 * n : 0, 0.0);
     if (history) ds.resize(n, 0.0); else ds.clear();
     slip.assign(n, 0);
   }
@@ -67,6 +74,7 @@ struct World {
   GrainPairIndex by_grain;        // gather index of `pairs`
   ContactArrays cg;               // aligned with pairs
   std::vector<index_t> wgrain, wwall;  // grain-wall candidates, sorted by (grain, wall)
+  std::vector<std::uint32_t> wall_offset;  // grain k's wall candidates: [wall_offset[k], wall_offset[k + 1])
   ContactArrays cw;               // aligned with wgrain/wwall
   std::vector<double> wpx, wpy;   // contact points on walls
   std::vector<double> x_ref, y_ref;   // positions at the last rebuild (skin criterion)
