@@ -45,6 +45,27 @@ inline int parallel_any(std::size_t n, Body&& body) {
   return flag;
 }
 
+// parallel_any for a body that is plain arithmetic on arrays indexed by k alone (no
+// indirection, no branches): `omp simd` lets the compiler vectorise it, which it cannot
+// prove safe itself for many arrays. Each lane does the same IEEE operations, so the
+// results are the same bits (-march=x86-64-v2 has no FMA that could contract them).
+template <class Body>
+inline int parallel_any_simd(std::size_t n, Body&& body) {
+  int flag = 0;
+  if (parallel_worth(n)) {
+#pragma omp parallel
+    {
+      auto b = body;
+#pragma omp for simd schedule(static) reduction(| : flag)
+      for (std::size_t k = 0; k < n; ++k) flag |= b(k);
+    }
+  } else {
+#pragma omp simd reduction(| : flag)
+    for (std::size_t k = 0; k < n; ++k) flag |= body(k);
+  }
+  return flag;
+}
+
 // The largest value of body(k) (>= 0).
 template <class Body>
 inline double parallel_max(std::size_t n, Body&& body) {

@@ -23,17 +23,21 @@ void CellGrid::bin(const Grains& g, double skin) {
     nx_ = std::max(1L, long((xmax - xmin) / h_) + 1);
     ny_ = std::max(1L, long((ymax - ymin) / h_) + 1);
   }
-  head_.assign(std::size_t(nx_ * ny_), -1);
-  next_.assign(n, -1);
+  const std::size_t nc = std::size_t(nx_ * ny_);
   cell_of_.resize(n);
-  // Insert in descending order so each cell's chain reads in ascending grain index.
-  for (std::size_t kk = n; kk-- > 0;) {
-    const long cx = std::min(nx_ - 1, long((g.x[kk] - x0_) / h_));
-    const long cy = std::min(ny_ - 1, long((g.y[kk] - y0_) / h_));
-    const index_t c = index_t(cy * nx_ + cx);
-    cell_of_[kk] = c;
-    next_[kk] = head_[c];
-    head_[c] = index_t(kk);
+  start_.assign(nc + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const long cx = std::min(nx_ - 1, long((g.x[k] - x0_) / h_));
+    const long cy = std::min(ny_ - 1, long((g.y[k] - y0_) / h_));
+    cell_of_[k] = index_t(cy * nx_ + cx);
+    ++start_[std::size_t(cell_of_[k]) + 1];
+  }
+  for (std::size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
+  id_.resize(n); x_.resize(n); y_.resize(n); r_.resize(n);
+  std::vector<index_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) {  // ascending k: each cell lists its grains in order
+    const index_t s = fill[cell_of_[k]]++;
+    id_[s] = index_t(k); x_[s] = g.x[k]; y_[s] = g.y[k]; r_[s] = g.r[k];
   }
 }
 
@@ -41,24 +45,27 @@ void CellGrid::find_pairs(const Grains& g, double skin, PairList& out) {
   out.clear();
   if (g.size() < 2) return;
   bin(g, skin);
-  // Half stencil: same cell (b > a), then E, NW, N, NE.
+  const double* x = x_.data(); const double* y = y_.data(); const double* r = r_.data();
+  const index_t* id = id_.data();
+  // Half stencil: same cell (later slots), then E, NW, N, NE.
   static const int sx[4] = {1, -1, 0, 1}, sy[4] = {0, 1, 1, 1};
+  auto scan = [&](index_t a, index_t b0, index_t b1) {
+    for (index_t b = b0; b < b1; ++b) {
+      const double dx = x[b] - x[a], dy = y[b] - y[a];
+      const double reach = r[a] + r[b] + skin;
+      if (dx * dx + dy * dy < reach * reach) out.push(std::min(id[a], id[b]), std::max(id[a], id[b]));
+    }
+  };
   for (long cy = 0; cy < ny_; ++cy)
     for (long cx = 0; cx < nx_; ++cx) {
-      for (index_t a = head_[cy * nx_ + cx]; a >= 0; a = next_[a]) {
-        for (index_t b = next_[a]; b >= 0; b = next_[b]) {
-          const double dx = g.x[b] - g.x[a], dy = g.y[b] - g.y[a];
-          const double reach = g.r[a] + g.r[b] + skin;
-          if (dx * dx + dy * dy < reach * reach) out.push(std::min(a, b), std::max(a, b));
-        }
+      const long c = cy * nx_ + cx;
+      for (index_t a = start_[c]; a < start_[c + 1]; ++a) {
+        scan(a, a + 1, start_[c + 1]);
         for (int s = 0; s < 4; ++s) {
           const long ox = cx + sx[s], oy = cy + sy[s];
           if (ox < 0 || ox >= nx_ || oy >= ny_) continue;
-          for (index_t b = head_[oy * nx_ + ox]; b >= 0; b = next_[b]) {
-            const double dx = g.x[b] - g.x[a], dy = g.y[b] - g.y[a];
-            const double reach = g.r[a] + g.r[b] + skin;
-            if (dx * dx + dy * dy < reach * reach) out.push(std::min(a, b), std::max(a, b));
-          }
+          const long o = oy * nx_ + ox;
+          scan(a, start_[o], start_[o + 1]);
         }
       }
     }
@@ -66,16 +73,9 @@ void CellGrid::find_pairs(const Grains& g, double skin, PairList& out) {
 }
 
 std::vector<index_t> CellGrid::cell_order(const Grains& g, double skin) {
-  std::vector<index_t> order;
-  if (g.size() == 0) return order;
+  if (g.size() == 0) return {};
   bin(g, skin);
-  order.reserve(g.size());
-  for (std::size_t c = 0; c < head_.size(); ++c) {
-    std::vector<index_t> in_cell;
-    for (index_t a = head_[c]; a >= 0; a = next_[a]) in_cell.push_back(a);
-    order.insert(order.end(), in_cell.begin(), in_cell.end());
-  }
-  return order;
+  return id_;
 }
 
 }  // namespace dem2d

@@ -14,13 +14,17 @@ class CellGrid {
   void find_pairs(const Grains& g, double skin, PairList& out);
   // Grain order along the grid (cell by cell), used to re-sort grains for locality.
   std::vector<index_t> cell_order(const Grains& g, double skin);
-  std::size_t cells() const { return head_.size(); }
+  std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
 
  private:
   void bin(const Grains& g, double skin);
   double x0_ = 0, y0_ = 0, h_ = 1;
   long nx_ = 1, ny_ = 1;
-  std::vector<index_t> head_, next_, cell_of_;
+  // Grains sorted by cell (counting sort, ascending grain index within a cell): cell c holds
+  // slots [start_[c], start_[c + 1]) of id_, with their positions and radii copied alongside,
+  // so the candidate tests read contiguous memory instead of chasing a linked list.
+  std::vector<index_t> start_, id_, cell_of_;
+  std::vector<double> x_, y_, r_;
 };
 
 }  // namespace dem2d

@@ -18,15 +18,30 @@ struct PairList {
   std::size_t size() const { return i.size(); }
   void clear() { i.clear(); j.clear(); }
   void push(index_t a, index_t b) { i.push_back(a); j.push_back(b); }
-  // Sorts by key; the candidate order of a search never reaches the forces.
+  // Sorts by key; the candidate order of a search never reaches the forces. A counting sort
+  // by i, then an insertion sort of each grain's few j: the same order as sorting the 64-bit
+  // keys (the pairs are distinct), at a fraction of the cost.
   void sort() {
-    std::vector<std::uint64_t> k(size());
-    for (std::size_t p = 0; p < size(); ++p) k[p] = pair_key(i[p], j[p]);
-    std::sort(k.begin(), k.end());
-    for (std::size_t p = 0; p < k.size(); ++p) {
-      i[p] = index_t(k[p] >> 32);
-      j[p] = index_t(k[p] & 0xffffffffu);
-    }
+    const std::size_t np = size();
+    if (np == 0) return;
+    index_t top = 0;
+    for (std::size_t p = 0; p < np; ++p) top = std::max(top, i[p]);
+    const std::size_t rows = std::size_t(top) + 1;
+    std::vector<std::uint32_t> start(rows + 1, 0);
+    for (std::size_t p = 0; p < np; ++p) ++start[std::size_t(i[p]) + 1];
+    for (std::size_t a = 0; a < rows; ++a) start[a + 1] += start[a];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<index_t> sj(np);
+    for (std::size_t p = 0; p < np; ++p) sj[fill[i[p]]++] = j[p];
+    for (std::size_t a = 0; a < rows; ++a)
+      for (std::uint32_t s = start[a]; s < start[a + 1]; ++s) {
+        const index_t v = sj[s];
+        std::uint32_t t = s;
+        for (; t > start[a] && sj[t - 1] > v; --t) sj[t] = sj[t - 1];
+        sj[t] = v;
+        i[s] = index_t(a);
+      }
+    j.swap(sj);
   }
 };
 

@@ -123,16 +123,17 @@ struct Stepper {
       if (!detail::pair_kernel<Model>(table[param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w,
                                       b.vx, b.vy, b.w, dt, dsa ? dsa + p : nullptr, lim, f, r)) {
         fn[p] = ft[p] = dl[p] = 0.0;
-        force[2 * p] = SideForce{0, 0, 0};
-        force[2 * p + 1] = SideForce{0, 0, 0};
+        force[2 * p] = SideForce{0, 0, 0, 0};
+        force[2 * p + 1] = SideForce{0, 0, 0, 0};
         slip[p] = 0;
         return 0;
       }
       fn[p] = r.fn; ft[p] = r.ft; dl[p] = r.delta; nxs[p] = r.nx; nys[p] = r.ny;
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const double fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      force[2 * p] = SideForce{fx, fy, a.r * r.ft};
-      force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft};
+      const double loaded = r.fn > 0.0 ? 1.0 : 0.0;
+      force[2 * p] = SideForce{fx, fy, a.r * r.ft, loaded};
+      force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft, loaded};
       slip[p] = r.slip;
       return f;
     });
@@ -184,7 +185,7 @@ struct Stepper {
     if constexpr (roll) { w.inv_i_roll.resize(n); w.roll_contacts.resize(n); }
     double* wp = roll ? w.inv_i_roll.data() : nullptr;      // predicted spin
     double* zr = roll ? w.roll_contacts.data() : nullptr;   // touching contacts
-    const double* fn = w.cg.fn.data(); const double* wfn = w.cw.fn.data();
+    const double* wfn = w.cw.fn.data();
     const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
     const double dt = w.dt;
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
@@ -192,7 +193,7 @@ struct Stepper {
       for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
         const SideForce& f = sf[ent[e]];
         fx += f.fx; fy += f.fy; t += f.t;
-        if constexpr (roll) z += fn[ent[e] >> 1] > 0.0 ? 1.0 : 0.0;
+        if constexpr (roll) z += f.loaded;
       }
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
@@ -290,7 +291,7 @@ struct Stepper {
     double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     double *x = g.x.data(), *y = g.y.data(), *th = g.theta.data(), *rot = g.rot_accum.data();
     double *wax = w.ax.data(), *way = w.ay.data(), *wal = w.alpha.data();
-    const int flag = parallel_any(n, [=](std::size_t k) __attribute__((always_inline)) {
+    const int flag = parallel_any_simd(n, [=](std::size_t k) __attribute__((always_inline)) {
       const double ax = fx[k] * imx[k], ay = fy[k] * imy[k], al = tq[k] * ii[k];
       vx[k] += ax * dt; vy[k] += ay * dt; om[k] += al * dt;
       x[k] += vx[k] * dt; y[k] += vy[k] * dt;

@@ -23,12 +23,13 @@ struct alignas(64) HotGrain {
   double pad2 = 0;
 };
 
-// What the gather reads of one side of a grain pair: the force and torque on that grain.
+// What the gather reads of one side of a grain pair: the force and torque on that grain, and
+// 1 if the normal force is positive (the rolling limiter counts such contacts per grain).
 // Each pair stores two, at 2p (on i) and 2p + 1 (on j), so a gather index entry
-// (p << 1 | side) is the slot itself and the gather is three plain sums per entry, with no
-// sign flips or torque selection (the j side holds -F and its own torque, exactly).
+// (p << 1 | side) is the slot itself and the gather is plain sums per entry, with no sign
+// flips or torque selection (the j side holds -F and its own torque, exactly).
 struct SideForce {
-  double fx, fy, t;
+  double fx, fy, t, loaded;
 };
 
 // Per-contact results and history of one pair list (grain-grain, or grain-wall).
@@ -45,7 +46,7 @@ struct ContactArrays {
   std::vector<std::int32_t> param;            // grain pairs: index into World::pair_params
   void resize(std::size_t n, bool history, bool rolling) {
     for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti, &tj}) v->assign(n, 0.0);
-    force.assign(2 * n, SideForce{0, 0, 0});
+    force.assign(2 * n, SideForce{0, 0, 0, 0});
     param.assign(n, 0);
     troll.assign(rolling ? n : 0, 0.0);
     troll_side.assign(rolling ? 2 * n : 0, 0.0);
