@@ -121,7 +121,7 @@ struct Stepper {
       int f = 0;
       detail::PairResult r;
       if (!detail::pair_kernel<Model>(table[param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w,
-                                      b.vx, b.vy, b.w, dt, dsa ? dsa + p : nullptr, lim, f, r)) {
+                                      b.vx, b.vy, b.w, dt, Model::has_history ? dsa + p : nullptr, lim, f, r)) {
         fn[p] = ft[p] = dl[p] = 0.0;
         force[2 * p] = SideForce{0, 0, 0, 0};
         force[2 * p + 1] = SideForce{0, 0, 0, 0};
@@ -131,7 +131,8 @@ struct Stepper {
       fn[p] = r.fn; ft[p] = r.ft; dl[p] = r.delta; nxs[p] = r.nx; nys[p] = r.ny;
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const double fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      const double loaded = r.fn > 0.0 ? 1.0 : 0.0;
+      // `loaded` is read only by the rolling limiter; models without rolling leave it 0
+      const double loaded = Model::Rolling::active && r.fn > 0.0 ? 1.0 : 0.0;
       force[2 * p] = SideForce{fx, fy, a.r * r.ft, loaded};
       force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft, loaded};
       slip[p] = r.slip;
