@@ -24,7 +24,8 @@ struct alignas(64) HotGrain {
 };
 
 // What the gather reads of one side of a grain pair: the force and torque on that grain, and
-// 1 if the normal force is positive (the rolling limiter counts such contacts per grain).
+// 1 if the normal force is positive (the rolling limiter counts such contacts per grain;
+// models without rolling resistance leave it 0).
 // Each pair stores two, at 2p (on i) and 2p + 1 (on j), so a gather index entry
 // (p << 1 | side) is the slot itself and the gather is plain sums per entry, with no sign
 // flips or torque selection (the j side holds -F and its own torque, exactly).
