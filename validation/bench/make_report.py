@@ -132,7 +132,8 @@ def cmd_record(a):
         rec.update(cost_ns=j["ns_per_particle_step"], loop_s=j["ns_per_particle_step"] * 1e-9 * a.n * a.steps,
                    contacts_per_particle=j["contacts_per_particle"], rebuilds=j["rebuilds"],
                    wall_contacts=j.get("wall_contacts"), pairs_per_particle=j.get("pairs_per_particle"),
-                   mass=j.get("mass"), peak_rss_mb=j["peak_rss_mb"], cpu_percent=tm["cpu_percent"])
+                   mass=j.get("mass"), peak_rss_mb=j["peak_rss_mb"], cpu_percent=tm["cpu_percent"],
+                   state_hash=j.get("state_hash"))
     rec["process_wall_s"] = tm["wall_s"]
     with open(a.runs, "a") as f:
         f.write(json.dumps(rec) + "\n")
@@ -295,13 +296,56 @@ def cmd_report(a):
             for key in ("contacts_per_particle", "wall_contacts", "pairs_per_particle", "rebuilds"):
                 vals = {json.dumps(r.get(key)) for r in runs if r["code"] == "dem2d" and r["model"] == dm and r["N"] == N}
                 same_counts &= len(vals) <= 1
-    w("\n**Bit identity, 1 vs 2 threads.** `dem2d bench` prints no state hash, so the timed runs cannot compare bits "
-      "themselves. What they show: contacts per particle, wall contacts, candidate pairs and rebuilds after the timed "
-      "steps are %s in every dem2d run of a given model and N, whatever the thread count (necessary, not sufficient, "
-      "for identical bits). The bit-for-bit check is the unit test "
-      "`world/same_input_same_bits_on_one_and_two_threads` (tests/unit/test_world.cpp: a 4000-grain pile, 1500 "
-      "steps, x, y, v, omega, forces, torques compared with memcmp on 1 and 2 threads); in this run: %s.\n" % (
-          "**identical**" if same_counts else "**NOT identical**", meta.get("bits_1_vs_2_threads", "not run")))
+    # state_hash: FNV-1a of the final grain state that `dem2d bench --json` prints (older records lack
+    # the field; their JSON log still has it)
+    def run_hash(r):
+        if r.get("state_hash"):
+            return r["state_hash"]
+        try:
+            return json.loads(open(r["log"]).read().strip().splitlines()[-1]).get("state_hash")
+        except (OSError, ValueError, KeyError):
+            return None
+    hash_rows, hashes_same, hashes_seen = [], True, True
+    for N in sizes:
+        for dm in ("plain", "thesis"):
+            rs = [r for r in runs if r["code"] == "dem2d" and r["model"] == dm and r["N"] == N]
+            if not rs:
+                continue
+            hs = {r["par"]: set() for r in rs}
+            for r in rs:
+                hs[r["par"]].add(run_hash(r))
+            allh = set().union(*hs.values())
+            hashes_seen &= None not in allh
+            hashes_same &= len(allh) == 1
+            hash_rows.append("| %s | %d | %s | %s |" % (dm, N, ", ".join("%d thread(s): %d runs" % (p, sum(1 for r in rs if r["par"] == p)) for p in sorted(hs)),
+                                                       ", ".join(sorted(str(h) for h in allh))))
+    # The same dem2d configuration (1 thread) runs in two blocks: how far apart its medians are says
+    # how much the machine's speed drifted during the run (it is a shared virtual machine).
+    drift = []
+    for dm in ("plain", "thesis"):
+        for N in sizes:
+            a_ = stat(sel("dem2d", dm, N, 1, dm))["median"]
+            b_ = stat(sel("dem2d", dm, N, 1, "threads"))["median"]
+            if a_ and b_:
+                drift.append("%s %d: %s / %s (%+.0f %%)" % (dm, N, fmt(a_), fmt(b_), 100 * (b_ - a_) / a_))
+    if drift:
+        w("\n**Drift.** dem2d on one thread, same binary and pile, in its own model block against the threads block "
+          "(ns/p-step): " + "; ".join(drift) + ". Differences well beyond the spread inside a block mean the "
+          "machine's speed changed between blocks: compare codes only within a block (the ratios above), and "
+          "read the speed-ups against that drift.\n")
+    w("\n**Bit identity, 1 vs 2 threads.** Every dem2d run prints `state_hash`, a hash of the final grain state "
+      "(positions, velocities, spins, forces); all runs of one model and N start from the same pile and run the same "
+      "steps, so on 1 and 2 threads they must give one hash. In this run: %s.\n" % (
+          "**one hash per model and N, whatever the thread count**" if hashes_same and hashes_seen
+          else ("**hashes differ**" if hashes_seen else "**some runs printed no hash**")))
+    if hash_rows:
+        w("| model | N | runs | state_hash |\n|---|---|---|---|")
+        for row in hash_rows:
+            w(row)
+    w("\nAlso identical in every run of a model and N: contacts per particle, wall contacts, candidate pairs and "
+      "rebuilds (%s). The unit test `world/same_input_same_bits_on_one_and_two_threads` (tests/unit/test_world.cpp: "
+      "a 4000-grain pile, 1500 steps, state compared with memcmp on 1 and 2 threads); in this run: %s.\n" % (
+          "yes" if same_counts else "**NO**", meta.get("bits_1_vs_2_threads", "not run")))
 
     # --- scaling ---
     w("## Cost at N = 72000 over cost at N = 4500\n")
