@@ -5,6 +5,7 @@
 // zeta < 1, t_c = ln((beta + W)/(beta - W))/W for zeta > 1, e = exp(-beta t_c); unclipped
 // force: t_c = pi/w, e = exp(-pi zeta/sqrt(1 - zeta^2)). Momentum of a pair: to round-off.
 #include "verification/case_support.hpp"
+#include "verification/restitution_reference.hpp"
 #include <cmath>
 #include <fmt/format.h>
 
@@ -12,37 +13,16 @@ namespace dem2d::verify {
 
 namespace {
 
-struct Reference { double e, tc; };
-
-Reference clipped(double kn, double nu, double ms) {
-  const double w0 = std::sqrt(kn / ms), beta = nu / (2 * ms);
-  double tc;
-  if (beta < w0) {
-    const double w = std::sqrt(w0 * w0 - beta * beta);
-    tc = (pi - std::atan2(2 * beta * w, w * w - beta * beta)) / w;
-  } else {
-    const double W = std::sqrt(beta * beta - w0 * w0);
-    tc = std::log((beta + W) / (beta - W)) / W;
-  }
-  return {std::exp(-beta * tc), tc};
-}
-
-Reference unclipped(double kn, double nu, double ms) {
-  const double w0 = std::sqrt(kn / ms), beta = nu / (2 * ms);
-  const double w = std::sqrt(w0 * w0 - beta * beta);
-  return {std::exp(-pi * (beta / w0) / std::sqrt(1 - (beta / w0) * (beta / w0))), pi / w};
-}
-
 struct Outcome { double e, tc, momentum_error, wall_s, dt; };
 
 // Two disks (or one disk and a wall when r2 == 0) approaching at relative speed v0 = 0.1 m/s.
-Outcome collide(double r1, double r2, double zeta, bool clip, double dt_factor, Reference& ref) {
+Outcome collide(double r1, double r2, double zeta, bool clip, double dt_factor, Restitution& ref) {
   const double rho = 2600, kn = 1.2e7, v0 = 0.1;
   const double m1 = rho * pi * r1 * r1, m2 = r2 > 0 ? rho * pi * r2 * r2 : 0.0;
   const double ms = r2 > 0 ? m1 * m2 / (m1 + m2) : m1;
   ContactParams c;
   c.normal = {kn, 2 * zeta * std::sqrt(kn * ms)};
-  ref = clip ? clipped(kn, c.normal.nu_n, ms) : unclipped(kn, c.normal.nu_n, ms);
+  ref = clip ? restitution_clipped(kn, c.normal.nu_n, ms) : restitution_unclipped(kn, c.normal.nu_n, ms);
   Scene s = base_scene(c, rho);
   s.tangential = TangentialLawKind::none;
   s.clip_normal = clip;
@@ -95,7 +75,7 @@ std::vector<Result> run_case(const Options& opt) {
     for (double zeta : {0.05, 0.3, 0.8, 1.5}) {
       if (!clip && zeta >= 1.0) continue;  // the unclipped formula holds for zeta < 1
       for (const auto& pr : pairs) {
-        Reference ref{};
+        Restitution ref{};
         const Outcome o = collide(pr.r1, pr.r2, zeta, clip, opt.dt_factor, ref);
         const std::string tag = fmt::format("{}_{}_zeta{}", clip ? "clipped" : "unclipped", pr.name, zeta);
         // Tolerance: the leapfrog velocity estimate of eq. 2.20 makes the damping force first

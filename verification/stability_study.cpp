@@ -7,6 +7,7 @@
 #include "verification/stability_study.hpp"
 #include "neighbour/all_pairs.hpp"
 #include "verification/case_support.hpp"
+#include "verification/restitution_reference.hpp"
 #include "world/build_world.hpp"
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
@@ -96,22 +97,6 @@ void fill_run(StabilityRow& row, const Run& r) {
   }
 }
 
-// Restitution of the clipped spring-dashpot, Schwager and Poeschel 2007 eq. 21 (both
-// branches), as in normal_collision_restitution.cpp.
-struct Restitution { double e, tc; };
-Restitution clipped(double kn, double nu, double ms) {
-  const double w0 = std::sqrt(kn / ms), beta = nu / (2 * ms);
-  double tc;
-  if (beta < w0) {
-    const double w = std::sqrt(w0 * w0 - beta * beta);
-    tc = (pi - std::atan2(2 * beta * w, w * w - beta * beta)) / w;
-  } else {
-    const double W = std::sqrt(beta * beta - w0 * w0);
-    tc = std::log((beta + W) / (beta - W)) / W;
-  }
-  return {std::exp(-beta * tc), tc};
-}
-
 ContactParams params(double kn, double nu_n, double ks, double nu_s, double mu_s = 0.5, double mu_k = 0.45) {
   ContactParams c;
   c.normal = {kn, nu_n};
@@ -130,7 +115,7 @@ Collision collide_pair(const ContactParams& c, TangentialLawKind law, double dt,
                        double v0 = 0.1) {
   const double m = disk_mass(radius), ms = 0.5 * m;
   Collision o;
-  const Restitution ref = clipped(c.normal.kn, c.normal.nu_n, ms);
+  const Restitution ref = restitution_clipped(c.normal.kn, c.normal.nu_n, ms);
   o.e_ref = ref.e;
   o.tc_ref = ref.tc;
   Scene s = base_scene(c, rho);
@@ -147,6 +132,19 @@ Collision collide_pair(const ContactParams& c, TangentialLawKind law, double dt,
   });
   o.e = last_rel / v0;
   return o;
+}
+
+// The row of one collision run: restitution against the clipped formula.
+StabilityRow collision_row(const std::string& setting, const Collision& o) {
+  StabilityRow row;
+  row.case_name = "head-on collision";
+  row.setting = setting;
+  row.measured = "restitution e";
+  row.value = o.e;
+  row.reference = o.e_ref;
+  row.error = rel(o.e, o.e_ref);
+  fill_run(row, o.run);
+  return row;
 }
 
 // Two equal disks pressed together by opposite body forces (group gravities +a and -a along
@@ -314,15 +312,8 @@ StabilitySection stability_stiffness(const std::vector<double>& factors) {
       // the gap scales with sqrt(m/kn) too, so that the contact starts at the same phase of a
       // step: in units of sqrt(m/kn) the runs are then the same problem
       const Collision o = collide_pair(c, TangentialLawKind::visco_elastic, dt, false, 1e-6 / sf);
-      StabilityRow row;
-      row.case_name = "head-on collision";
-      row.setting = fmt::format("kn = {:.1e} ({:g}x), dt = {:.3g} s", kn, f, dt);
-      row.measured = "restitution e";
-      row.value = o.e;
-      row.reference = o.e_ref;
-      row.error = rel(o.e, o.e_ref);
+      StabilityRow row = collision_row(fmt::format("kn = {:.1e} ({:g}x), dt = {:.3g} s", kn, f, dt), o);
       row.reference_text = "clipped formula (S-P 2007 eq. 21)";
-      fill_run(row, o.run);
       if (std::isnan(e_err_1)) e_err_1 = row.error;
       // Expected: stable, and the same error at every stiffness (the problem in units of
       // sqrt(m/kn) is the same, dt and gap included; only the round-off of positions ~ r
@@ -797,14 +788,8 @@ StabilitySection stability_heavy_damping() {
     for (double eps : zeta == 10.0 ? std::vector<double>{0.02, 0.005} : std::vector<double>{0.02}) {
       const double dt = eps * std::sqrt(m / kn0);
       const Collision o = collide_pair(c, TangentialLawKind::none, dt, false);
-      StabilityRow row;
-      row.case_name = "head-on collision";
-      row.setting = fmt::format("zeta = {:g}, dt = {:g} sqrt(m/kn) = {:.3g} s", zeta, eps, dt);
-      row.measured = "restitution e";
-      row.value = o.e;
-      row.reference = o.e_ref;
-      row.error = rel(o.e, o.e_ref);
-      fill_run(row, o.run);
+      StabilityRow row =
+          collision_row(fmt::format("zeta = {:g}, dt = {:g} sqrt(m/kn) = {:.3g} s", zeta, eps, dt), o);
       // First order in dt: the dashpot sees the eq. 2.20 velocity, whose error is O(dt), and
       // dominates the contact when zeta > 1, so the relative error of e is about zeta w dt
       // (w = sqrt(2 kn/m), w dt = 0.028 at eps = 0.02): bound zeta w dt.
@@ -842,16 +827,11 @@ StabilitySection stability_heavy_damping() {
   }
   {
     const Collision o = collide_pair(c, TangentialLawKind::none, 1.5 * lim_cd, true);
-    StabilityRow row;
-    row.case_name = "head-on collision";
-    row.setting = fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit = 1.5 x dt_crit", 1.5 * lim_cd,
-                              1.5 * lim_cd / lim_scheme);
-    row.measured = "restitution e";
-    row.value = o.e;
-    row.reference = o.e_ref;
-    row.error = rel(o.e, o.e_ref);
+    StabilityRow row = collision_row(
+        fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit = 1.5 x dt_crit", 1.5 * lim_cd,
+                    1.5 * lim_cd / lim_scheme),
+        o);
     row.reference_text = "clipped formula; unstable: caught, or bounded?";
-    fill_run(row, o.run);
     row.outcome = o.run.caught ? "caught" : fmt::format("completes, e off by {:.0f} %", 100 * row.error);
     row.as_expected = true;  // the question is what happens; either answer is reported
     sec.rows.push_back(row);

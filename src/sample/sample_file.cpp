@@ -69,6 +69,14 @@ const std::vector<std::string>& recipe_keys() {
   return keys;
 }
 
+bool same_recipe(const Recipe& a, const Recipe& b) {
+  if (a.seed != b.seed || a.placement != b.placement) return false;
+  Recipe ra = a, rb = b;  // number_field hands out pointers into a mutable recipe
+  for (const auto& k : recipe_keys())
+    if (k != "seed" && k != "placement" && *number_field(ra, k) != *number_field(rb, k)) return false;
+  return true;
+}
+
 Recipe parse_recipe_toml(const std::string& text, const std::string& source, const Recipe& base) {
   toml::table t;
   try {

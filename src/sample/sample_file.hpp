@@ -35,6 +35,9 @@ Recipe read_recipe_toml(const std::string& path, const Recipe& base = Recipe{});
 // The same from text (source names the file in messages).
 Recipe parse_recipe_toml(const std::string& text, const std::string& source,
                          const Recipe& base = Recipe{});
+// True when a and b agree in every recipe key (the fields a sample file stores): the same
+// recipe remakes the same sample bit for bit.
+bool same_recipe(const Recipe& a, const Recipe& b);
 // Reads the recipe stored in a sample file's /sample attributes.
 Recipe read_recipe_attributes(const std::string& path);
 

@@ -74,7 +74,7 @@ inline bool pair_kernel(const ContactParams& prm, double xi, double yi, double x
 
 template <class Model>
 struct Stepper {
-  // Stage 2 (with the displacement check of stage 1): packs position, radius and the
+  // Stage 1 (with the displacement check of stage 2): packs position, radius and the
   // velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2 (eq. 2.20) of every grain; returns the
   // largest squared displacement since the last rebuild.
   static double pack(World& w) {
@@ -307,7 +307,8 @@ struct Stepper {
   // Forces at the current positions (stages 1-5), without advancing time.
   static StepFlags forces(World& w) {
     StepFlags f;
-    if (needs_rebuild(w, pack(w))) { rebuild_pairs(w); pack(w); }
+    // the packed grains do not depend on the pair lists: a rebuild needs no second pack
+    if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
     contacts(w, f.overlap_too_large);
     gather(w);
     rolling(w);

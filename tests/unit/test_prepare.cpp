@@ -253,6 +253,21 @@ BOOST_AUTO_TEST_CASE(the_recipe_in_the_file_remakes_the_sample_bit_for_bit) {
   BOOST_TEST(same_bits(again.grains.y, p.grains.y));
   BOOST_TEST(same_bits(again.grains.r, p.grains.r));
   BOOST_TEST(again.steps == p.steps);
+  // same_recipe: the recipe read back equals the one that made the sample; any one stored
+  // field changed (a number, the contact stiffness, the seed, the placement) makes it differ
+  BOOST_TEST(same_recipe(r, p.recipe));
+  Recipe k = r;
+  k.contact.normal.kn *= 1.0 + 1e-15;
+  BOOST_TEST(!same_recipe(k, p.recipe));
+  Recipe t = r;
+  t.target_solid_fraction = 0.83;
+  BOOST_TEST(!same_recipe(t, p.recipe));
+  Recipe s = r;
+  s.seed += 1;
+  BOOST_TEST(!same_recipe(s, p.recipe));
+  Recipe q = r;
+  q.placement = q.placement == "grid" ? "random" : "grid";
+  BOOST_TEST(!same_recipe(q, p.recipe));
 }
 
 BOOST_AUTO_TEST_CASE(gives_up_after_max_time_and_says_so) {

@@ -247,20 +247,13 @@ std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const StudyOption
   return out;
 }
 
-bool same_recipe(const sample::Recipe& a, const sample::Recipe& b) {
-  return a.width == b.width && a.height == b.height && a.dmin == b.dmin && a.dmax == b.dmax && a.a == b.a &&
-         a.b == b.b && a.pressure == b.pressure && a.seed == b.seed && a.placement == b.placement &&
-         a.eps == b.eps && a.density == b.density && a.unbalanced_tolerance == b.unbalanced_tolerance &&
-         a.stress_tolerance == b.stress_tolerance && a.inertial_number == b.inertial_number;
-}
-
 sample::Prepared get_sample(const sample::Recipe& rc, const std::string& path, const StudyOptions& o,
                             bool& reused, double& wall_s) {
   namespace fs = std::filesystem;
   reused = false;
   if (o.reuse_sample && fs::exists(path)) {
     sample::Prepared p = sample::load_sample(path);
-    if (same_recipe(p.recipe, rc)) {
+    if (sample::same_recipe(p.recipe, rc)) {
       reused = true;
       wall_s = p.wall_s;
       say(o, fmt::format("biaxial: reusing the sample in {} ({} grains)", path, p.grains.size()));
