@@ -8,7 +8,22 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -O3 without -ffast-math: results must be reproducible bit for bit (brief, point 4).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# The pair loop takes simd_width contacts at once (core/simd.hpp): 4 with AVX2 (x86-64-v3)
+# when the building machine has it, else 2 (SSE2). No FMA anywhere, so each lane does the
+# scalar code's operations exactly and both widths give the same bits: -ffp-contract=off stops
+# the compiler fusing a * b + c, and -mno-fma stops Eigen, which calls FMA itself when the
+# target has it (seen: x86-64-v3 alone changed the bench pile's state_hash through the walls).
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+  DEM2D_HOST_HAS_X86_64_V3)
+if(DEM2D_HOST_HAS_X86_64_V3)
+  set(DEM2D_ARCH_DEFAULT x86-64-v3)
+else()
+  set(DEM2D_ARCH_DEFAULT x86-64-v2)
+endif()
+set(DEM2D_ARCH ${DEM2D_ARCH_DEFAULT} CACHE STRING "-march= of the build (x86-64-v2: SSE2 lanes, x86-64-v3: AVX2 lanes)")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DEM2D_ARCH} -mno-fma -ffp-contract=off -DNDEBUG")
+message(STATUS "dem2d: -march=${DEM2D_ARCH}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)

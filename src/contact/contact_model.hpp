@@ -16,9 +16,10 @@ namespace dem2d {
 // Frictionless contacts: no tangential force, no history.
 struct TangentialNone {
   using History = NoHistory;
+  template <class T> using HistoryT = NoHistory;
   static constexpr const char* name = "none";
-  static TangentialForce force(const TangentialParams&, const ContactKinematics&, History&,
-                               double) {
+  template <class T>
+  static TangentialForceT<T> force(const TangentialParams&, const KinematicsT<T>&, History&, T) {
     return {};
   }
 };
@@ -29,6 +30,7 @@ struct ContactModel {
   using Tangential = TangentialLaw;
   using Rolling = RollingLaw;
   using History = typename TangentialLaw::History;
+  template <class T> using HistoryT = typename TangentialLaw::template HistoryT<T>;
   static constexpr bool has_history = !std::is_empty_v<History>;
   static constexpr bool clip_normal = ClipNormal;
 };

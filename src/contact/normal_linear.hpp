@@ -2,7 +2,7 @@
 // to zero as the thesis recommends after eq. 2.5. Clip = false keeps the textbook formula so
 // both restitution references can be verified (references.md, Schwager and Poeschel 2007).
 #pragma once
-#include <algorithm>
+#include "core/simd.hpp"
 
 namespace dem2d {
 
@@ -11,12 +11,13 @@ struct NormalParams {
   double nu_n = 0.0;  // normal damping [kg/s per m]
 };
 
-// Returns the repulsive normal force magnitude (>= 0 when clipped).
+// Returns the repulsive normal force magnitude (>= 0 when clipped). T: double or vdouble.
 template <bool Clip>
 struct NormalLinear {
-  static double force(const NormalParams& p, double delta, double vn) {
-    const double f = p.kn * delta + p.nu_n * vn;
-    if constexpr (Clip) return std::max(f, 0.0);
+  template <class T>
+  static T force(const NormalParams& p, T delta, T vn) {
+    const T f = p.kn * delta + p.nu_n * vn;
+    if constexpr (Clip) return max_of(f, splat<T>(0.0));
     else return f;
   }
 };

@@ -8,8 +8,9 @@ namespace dem2d {
 struct RollingNone {
   static constexpr bool active = false;
   static constexpr const char* name = "none";
-  static double torque(const RollingParams&, const ContactKinematics&, const RollingInput&) {
-    return 0.0;
+  template <class T>
+  static T torque(const RollingParams&, const KinematicsT<T>&, const RollingInputT<T>&) {
+    return splat<T>(0.0);
   }
 };
 

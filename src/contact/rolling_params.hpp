@@ -1,5 +1,6 @@
 // Parameters of the rolling-resistance laws.
 #pragma once
+#include "core/simd.hpp"
 
 namespace dem2d {
 
@@ -13,15 +14,20 @@ struct RollingParams {
 // other torque; inv_i_sum = 1/I_i + 1/I_j (1/I_i on a wall). A torque M changes the relative
 // spin by M dt inv_i_sum in one step, so |M| <= |spin_pred| / (dt inv_i_sum) stops the spin
 // but never reverses it: a resting disk neither chatters nor creeps (issue 2).
-struct RollingInput {
-  double fn;
-  double spin_pred;
-  double inv_i_sum;
+// T is double for one contact, vdouble for simd_width contacts (core/simd.hpp).
+template <class T>
+struct RollingInputT {
+  T fn;
+  T spin_pred;
+  T inv_i_sum;
 };
+using RollingInput = RollingInputT<double>;
 
-inline double stop_limit(const RollingInput& in, double dt) {
-  return in.inv_i_sum > 0.0 ? (in.spin_pred < 0 ? -in.spin_pred : in.spin_pred) / (dt * in.inv_i_sum)
-                            : 0.0;
+template <class T>
+inline T stop_limit(const RollingInputT<T>& in, double dt) {
+  const T zero = splat<T>(0.0);
+  const T mag = select(in.spin_pred < zero, -in.spin_pred, in.spin_pred);
+  return select(in.inv_i_sum > zero, mag / (dt * in.inv_i_sum), zero);
 }
 
 }  // namespace dem2d

@@ -7,28 +7,32 @@
 // r in eq. 4.6: the grain radius on a wall; for two grains the harmonic mean
 // 2 r_i r_j / (r_i + r_j), so both grains receive the same torque (angular momentum balance)
 // and equal grains get exactly the thesis's r_i.
+// Written without branches (selects) so that T may be a vector of contacts (core/simd.hpp).
 #pragma once
 #include "contact/contact_kinematics.hpp"
 #include "contact/rolling_params.hpp"
-#include <algorithm>
-#include <cmath>
 
 namespace dem2d {
 
-inline double shifted_normal_lever(double psi, double r, double delta) {
-  const double a = r - 0.5 * delta;
-  const double s = r * r - a * a;  // = r delta - delta^2/4
-  return s > 0.0 ? psi * std::sqrt(s) : 0.0;
+template <class T>
+inline T shifted_normal_lever(double psi, T r, T delta) {
+  const T a = r - 0.5 * delta;
+  const T s = r * r - a * a;  // = r delta - delta^2/4
+  const T zero = splat<T>(0.0);
+  // the square root of a negative s is never used; max keeps it out of the lanes
+  return select(s > zero, psi * sqrt_of(max_of(s, zero)), zero);
 }
 
 struct RollingShiftedNormal {
   static constexpr bool active = true;
   static constexpr const char* name = "shifted_normal";
-  static double torque(const RollingParams& p, const ContactKinematics& k, const RollingInput& in) {
-    if (in.spin_pred == 0.0 || in.fn <= 0.0) return 0.0;
-    const double full = shifted_normal_lever(p.psi, k.r_lever, k.delta) * in.fn;
-    const double mag = std::min(full, stop_limit(in, k.dt));
-    return in.spin_pred > 0 ? -mag : mag;
+  template <class T>
+  static T torque(const RollingParams& p, const KinematicsT<T>& k, const RollingInputT<T>& in) {
+    const T zero = splat<T>(0.0);
+    const T full = shifted_normal_lever(p.psi, k.r_lever, k.delta) * in.fn;
+    const T mag = min_of(full, stop_limit(in, k.dt));
+    const T m = select(in.spin_pred > zero, -mag, mag);
+    return select(mask_of<T>((in.spin_pred == zero) | (in.fn <= zero)), zero, m);
   }
 };
 

@@ -3,18 +3,18 @@
 #pragma once
 #include "contact/contact_kinematics.hpp"
 #include "contact/rolling_params.hpp"
-#include <algorithm>
-#include <cmath>
 
 namespace dem2d {
 
 struct RollingViscous {
   static constexpr bool active = true;
   static constexpr const char* name = "viscous";
-  static double torque(const RollingParams& p, const ContactKinematics& k, const RollingInput& in) {
-    const double m = p.damping * k.r_eff * std::fabs(in.spin_pred);
-    const double mag = std::min(m, stop_limit(in, k.dt));
-    return in.spin_pred > 0 ? -mag : (in.spin_pred < 0 ? mag : 0.0);
+  template <class T>
+  static T torque(const RollingParams& p, const KinematicsT<T>& k, const RollingInputT<T>& in) {
+    const T zero = splat<T>(0.0);
+    const T m = p.damping * k.r_eff * abs_of(in.spin_pred);
+    const T mag = min_of(m, stop_limit(in, k.dt));
+    return select(in.spin_pred > zero, -mag, select(in.spin_pred < zero, mag, zero));
   }
 };
 

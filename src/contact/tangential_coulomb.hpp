@@ -8,10 +8,12 @@ namespace dem2d {
 
 struct TangentialCoulomb {
   using History = NoHistory;
+  template <class T> using HistoryT = NoHistory;
   static constexpr const char* name = "coulomb";
-  static TangentialForce force(const TangentialParams& p, const ContactKinematics& k,
-                               History&, double fn) {
-    return {-p.mu_k * fn * sign_of(k.vs), k.vs != 0.0};
+  template <class T>
+  static TangentialForceT<T> force(const TangentialParams& p, const KinematicsT<T>& k,
+                                   History&, T fn) {
+    return {-p.mu_k * fn * sign_of(k.vs), k.vs != splat<T>(0.0)};
   }
 };
 

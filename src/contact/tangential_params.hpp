@@ -12,24 +12,27 @@ struct TangentialParams {
 };
 
 // What a tangential law returns: the force along s on grain i, and whether it slipped.
-struct TangentialForce {
-  double ft = 0.0;
-  bool slipping = false;
+template <class T>
+struct TangentialForceT {
+  T ft{};
+  mask_of<T> slipping{};
 };
+using TangentialForce = TangentialForceT<double>;
 
 // History of the laws that keep none: occupies no storage (brief, point 3).
 struct NoHistory {};
 
 // History of the spring laws: the elongation D_s of the tangential spring (eq. 2.9, 3.7).
-struct SpringHistory {
-  double ds = 0.0;
+template <class T>
+struct SpringHistoryT {
+  T ds{};
 };
-
-inline double sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+using SpringHistory = SpringHistoryT<double>;
 
 // The spring laws' common trial: D_s += V_s dt (eq. 3.7), then Fs = -Ks D_s - nu_s V_s
 // (eq. 2.9 with the dashpot, eq. 3.5).
-inline double spring_trial(const TangentialParams& p, const ContactKinematics& k, SpringHistory& h) {
+template <class T>
+inline T spring_trial(const TangentialParams& p, const KinematicsT<T>& k, SpringHistoryT<T>& h) {
   h.ds += k.vs * k.dt;
   return -p.ks * h.ds - p.nu_s * k.vs;
 }

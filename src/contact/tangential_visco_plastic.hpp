@@ -3,19 +3,19 @@
 #pragma once
 #include "contact/contact_kinematics.hpp"
 #include "contact/tangential_params.hpp"
-#include <algorithm>
-#include <cmath>
 
 namespace dem2d {
 
 struct TangentialViscoPlastic {
   using History = NoHistory;
+  template <class T> using HistoryT = NoHistory;
   static constexpr const char* name = "visco_plastic";
-  static TangentialForce force(const TangentialParams& p, const ContactKinematics& k,
-                               History&, double fn) {
-    const double viscous = p.nu_s * std::fabs(k.vs);
-    const double cap = p.mu_k * fn;
-    return {-std::min(viscous, cap) * sign_of(k.vs), viscous >= cap && k.vs != 0.0};
+  template <class T>
+  static TangentialForceT<T> force(const TangentialParams& p, const KinematicsT<T>& k,
+                                   History&, T fn) {
+    const T viscous = p.nu_s * abs_of(k.vs);
+    const T cap = p.mu_k * fn;
+    return {-min_of(viscous, cap) * sign_of(k.vs), mask_of<T>((viscous >= cap) & (k.vs != splat<T>(0.0)))};
   }
 };
 

@@ -16,6 +16,8 @@
 #include "world/neighbour_update.hpp"
 #include "world/world.hpp"
 #include <cmath>
+#include <cstddef>
+#include <utility>
 
 namespace dem2d {
 
@@ -26,48 +28,49 @@ struct StepFlags {
 
 namespace detail {
 
-// The result of one contact, before it is stored.
-struct PairResult {
-  double fn, ft, nx, ny, delta;
-  bool slip;
+// The result of one contact (T = double) or of simd_width contacts (T = vdouble), before it
+// is stored.
+template <class T>
+struct PairResultT {
+  T fn, ft, nx, ny, delta;
+  mask_of<T> slip;
 };
 
-// Kinematics -> laws for one pair (or a grain and a wall point, rj = 0). Returns false when
-// the bodies do not touch; then the spring history is reset (it starts from zero at the next
-// contact, thesis 3.4).
-template <class Model>
-inline bool pair_kernel(const ContactParams& prm, double xi, double yi, double xj, double yj,
-                        double ri, double rj, double vxi, double vyi, double wi, double vxj,
-                        double vyj, double wj, double dt, double* ds, double overlap_limit,
-                        int& bad, PairResult& out) {
-  const double dx = xj - xi, dy = yj - yi;
-  const double rs = ri + rj;
-  const double d2 = dx * dx + dy * dy;
-  if (d2 >= rs * rs) {
-    if constexpr (Model::has_history) *ds = 0.0;
-    return false;
-  }
-  const double d = std::sqrt(d2);
-  const double inv_d = 1.0 / d;
-  const double nx = dx * inv_d, ny = dy * inv_d;
-  const double delta = rs - d;
-  if (delta > overlap_limit * ((rj > 0 && rj < ri) ? rj : ri)) bad = 1;  // rj = 0: a wall
-  const double rvx = vxi - vxj, rvy = vyi - vyj;
-  ContactKinematics k;
+// Kinematics -> laws for one pair, or a lane of pairs (Wall = false), or a grain and a wall
+// point (Wall = true, the wall as a body of radius 0). Returns where the bodies touch; where
+// they do not, the spring history is reset (it starts from zero at the next contact, thesis
+// 3.4) and `out` is to be ignored. No branches on the data: a lane computes what a lone
+// contact computes, so both give the same bits (core/simd.hpp).
+template <class Model, bool Wall, class T>
+inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, T ri, T rj, T vxi,
+                              T vyi, T wi, T vxj, T vyj, T wj, double dt,
+                              typename Model::template HistoryT<T>& h, double overlap_limit,
+                              int& bad, PairResultT<T>& out) {
+  const T dx = xj - xi, dy = yj - yi;
+  const T rs = ri + rj;
+  const T d2 = dx * dx + dy * dy;
+  const mask_of<T> touch = not_of(d2 >= rs * rs);
+  const T d = sqrt_of(d2);
+  const T inv_d = 1.0 / d;
+  const T nx = dx * inv_d, ny = dy * inv_d;
+  const T delta = rs - d;
+  // overlap against the smaller radius (the grain's own on a wall)
+  const T r_small = Wall ? ri : select(rj < ri, rj, ri);
+  if (any_of(mask_of<T>(touch & (delta > overlap_limit * r_small)))) bad = 1;
+  const T rvx = vxi - vxj, rvy = vyi - vyj;
+  KinematicsT<T> k;
   k.delta = delta;
   k.vn = rvx * nx + rvy * ny;
   k.vs = -rvx * ny + rvy * nx + ri * wi + rj * wj;  // eq. 2.13 with s = n turned +90 deg
   k.spin = wi - wj;
-  k.r_eff = rj > 0 ? ri * rj / rs : ri;
-  k.r_lever = rj > 0 ? 2.0 * k.r_eff : ri;
+  k.r_eff = Wall ? ri : ri * rj / rs;
+  k.r_lever = Wall ? ri : 2.0 * k.r_eff;
   k.dt = dt;
-  const double fn = Model::Normal::force(prm.normal, delta, k.vn);
-  typename Model::History h{};
-  if constexpr (Model::has_history) h.ds = *ds;
-  const TangentialForce tf = Model::Tangential::force(prm.tangential, k, h, fn);
-  if constexpr (Model::has_history) *ds = h.ds;
+  const T fn = Model::Normal::force(prm.normal, delta, k.vn);
+  const TangentialForceT<T> tf = Model::Tangential::force(prm.tangential, k, h, fn);
+  if constexpr (Model::has_history) h.ds = select(touch, h.ds, splat<T>(0.0));
   out = {fn, tf.ft, nx, ny, delta, tf.slipping};
-  return true;
+  return touch;
 }
 
 }  // namespace detail
@@ -101,6 +104,15 @@ struct Stepper {
 
   // Stage 3 for grain pairs and grain-wall pairs.
   static void contacts(World& w, int& bad) {
+    // one material: every pair has the same parameters, so simd_width pairs share one set
+    // and go through the laws together; several: one pair at a time, the same kernel
+    if (w.n_materials == 1) grain_pairs<true>(w, bad);
+    else grain_pairs<false>(w, bad);
+    wall_pairs(w, bad);
+  }
+
+  template <bool OneMaterial>
+  static void grain_pairs(World& w, int& bad) {
     const std::size_t np = w.pairs.size();
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
@@ -115,13 +127,19 @@ struct Stepper {
     SideForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
     const std::int32_t* param = c.param.data();
-    const int flag = parallel_any(np, [=](std::size_t p) __attribute__((always_inline)) {
+    // one pair
+    auto one = [=](std::size_t p) __attribute__((always_inline)) {
       const HotGrain& a = hot[pi[p]];
       const HotGrain& b = hot[pj[p]];
       int f = 0;
-      detail::PairResult r;
-      if (!detail::pair_kernel<Model>(table[param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w,
-                                      b.vx, b.vy, b.w, dt, Model::has_history ? dsa + p : nullptr, lim, f, r)) {
+      detail::PairResultT<double> r;
+      typename Model::template HistoryT<double> h{};
+      if constexpr (Model::has_history) h.ds = dsa[p];
+      const bool touch = detail::pair_kernel<Model, false>(
+          table[OneMaterial ? 0 : param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w, b.vx,
+          b.vy, b.w, dt, h, lim, f, r);
+      if constexpr (Model::has_history) dsa[p] = h.ds;
+      if (!touch) {
         fn[p] = ft[p] = dl[p] = 0.0;
         force[2 * p] = SideForce{0, 0, 0, 0};
         force[2 * p + 1] = SideForce{0, 0, 0, 0};
@@ -137,8 +155,62 @@ struct Stepper {
       force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft, loaded};
       slip[p] = r.slip;
       return f;
-    });
-    // grain-wall: few, serial
+    };
+    if constexpr (!OneMaterial) {
+      bad |= parallel_any(np, one);
+      return;
+    }
+    // simd_width pairs p0 .. p0 + W - 1 in the lanes of vdouble: the same operations as `one`
+    constexpr std::size_t W = simd_width;
+    const ContactParams prm = table[0];
+    auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
+      const std::size_t p0 = blk * W;
+      vdouble ax, ay, ar, avx, avy, aw, bx, by, br, bvx, bvy, bw;
+      for (std::size_t l = 0; l < W; ++l) {
+        const HotGrain& a = hot[pi[p0 + l]];
+        const HotGrain& b = hot[pj[p0 + l]];
+        ax[l] = a.x; ay[l] = a.y; ar[l] = a.r; avx[l] = a.vx; avy[l] = a.vy; aw[l] = a.w;
+        bx[l] = b.x; by[l] = b.y; br[l] = b.r; bvx[l] = b.vx; bvy[l] = b.vy; bw[l] = b.w;
+      }
+      int f = 0;
+      detail::PairResultT<vdouble> r;
+      typename Model::template HistoryT<vdouble> h{};
+      if constexpr (Model::has_history) h.ds = load(dsa + p0);
+      const vmask touch = detail::pair_kernel<Model, false>(prm, ax, ay, bx, by, ar, br, avx, avy,
+                                                            aw, bvx, bvy, bw, dt, h, lim, f, r);
+      if constexpr (Model::has_history) store(dsa + p0, h.ds);
+      const vdouble zero{};
+      store(fn + p0, select(touch, r.fn, zero));
+      store(ft + p0, select(touch, r.ft, zero));
+      store(dl + p0, select(touch, r.delta, zero));
+      store(nxs + p0, r.nx); store(nys + p0, r.ny);  // read only where delta > 0
+      const vdouble fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
+      const vdouble ti = ar * r.ft, tj = br * r.ft;
+      const vdouble loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
+      for (std::size_t l = 0; l < W; ++l) {
+        const std::size_t p = p0 + l;
+        if (touch[l]) {
+          force[2 * p] = SideForce{fx[l], fy[l], ti[l], loaded[l]};
+          force[2 * p + 1] = SideForce{-fx[l], -fy[l], tj[l], loaded[l]};
+          slip[p] = r.slip[l] != 0;
+        } else {
+          force[2 * p] = SideForce{0, 0, 0, 0};
+          force[2 * p + 1] = SideForce{0, 0, 0, 0};
+          slip[p] = 0;
+        }
+      }
+      return f;
+    };
+    const std::size_t blocks = np / W;
+    int flag = parallel_any(blocks, lanes);
+    for (std::size_t p = blocks * W; p < np; ++p) flag |= one(p);  // the last np % W pairs
+    bad |= flag;
+  }
+
+  // grain-wall: few, serial
+  static void wall_pairs(World& w, int& bad) {
+    const double dt = w.dt, lim = w.max_overlap_fraction;
+    const HotGrain* hot = w.hot.data();
     ContactArrays& cw = w.cw;
     int wflag = 0;
     for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
@@ -148,11 +220,14 @@ struct Stepper {
       const Vec2 q = closest_on_segment(wl.a, wl.b, Vec2(a.x, a.y));
       const Vec2 vq = wl.velocity_at(q);
       w.wpx[p] = q.x(); w.wpy[p] = q.y();
-      detail::PairResult r;
-      double* ds = Model::has_history ? &cw.ds[p] : nullptr;
+      detail::PairResultT<double> r;
+      typename Model::template HistoryT<double> h{};
+      if constexpr (Model::has_history) h.ds = cw.ds[p];
       // the wall as a body of radius 0 at the closest point q
-      if (!detail::pair_kernel<Model>(wl.params, a.x, a.y, q.x(), q.y(), a.r, 0.0, a.vx, a.vy, a.w, vq.x(),
-                                      vq.y(), 0.0, dt, ds, lim, wflag, r)) {
+      const bool touch = detail::pair_kernel<Model, true>(wl.params, a.x, a.y, q.x(), q.y(), a.r, 0.0, a.vx,
+                                                          a.vy, a.w, vq.x(), vq.y(), 0.0, dt, h, lim, wflag, r);
+      if constexpr (Model::has_history) cw.ds[p] = h.ds;
+      if (!touch) {
         cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.tj[p] = cw.delta[p] = 0.0;
         cw.slip[p] = 0;
         continue;
@@ -164,13 +239,15 @@ struct Stepper {
       cw.ti[p] = a.r * r.ft;
       cw.tj[p] = 0.0;
     }
-    bad |= flag | wflag;
+    bad |= wflag;
   }
 
   // Stage 4: forces and torques per grain (its pairs in ascending pair order, then its body
   // force, then its walls in ascending wall order), and wall loads. With rolling resistance
   // the same pass counts each grain's touching contacts and predicts its spin at the end of
   // the step under every other torque (inputs of stage 5).
+  static_assert(sizeof(SideForce) == 4 * sizeof(double) && offsetof(SideForce, fx) == 0,
+                "gather sums a SideForce as four doubles");
   static void gather(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
@@ -190,12 +267,11 @@ struct Stepper {
     const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
     const double dt = w.dt;
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
-      double fx = 0, fy = 0, t = 0, z = 0;
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-        const SideForce& f = sf[ent[e]];
-        fx += f.fx; fy += f.fy; t += f.t;
-        if constexpr (roll) z += f.loaded;
-      }
+      // (fx, fy, t, loaded) of the grain's pairs summed field by field in one register:
+      // each field is the sum in ascending pair order, as four scalar sums would give
+      vdouble4 sum{};
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) sum += load4(&sf[ent[e]].fx);
+      double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
         fx += wfx[q]; fy += wfy[q]; t += wti[q];
@@ -241,20 +317,49 @@ struct Stepper {
       const std::int32_t* param = c.param.data();
       double* troll = c.troll.data(); double* ts = c.troll_side.data();
       const double dt = w.dt;
-      parallel_for(np, [=](std::size_t p) __attribute__((always_inline)) {
-        if (fn[p] <= 0.0) { troll[p] = ts[2 * p] = ts[2 * p + 1] = 0.0; return; }
-        const index_t i = pi[p], j = pj[p];
-        const HotGrain& a = hot[i];
-        const HotGrain& b = hot[j];
-        ContactKinematics k{};
-        k.delta = dl[p]; k.dt = dt;
-        k.r_eff = a.r * b.r / (a.r + b.r); k.r_lever = 2.0 * k.r_eff;
-        k.spin = a.w - b.w;
-        const double share = zr[i] > zr[j] ? zr[i] : zr[j];
-        const RollingInput in{fn[p], wp[i] - wp[j], (inv_i[i] + inv_i[j]) * share};
-        const double m = Model::Rolling::torque(table[param[p]].rolling, k, in);
-        troll[p] = m; ts[2 * p] = m; ts[2 * p + 1] = -m;  // equal and opposite
+      // the torque of pair p, or of the W pairs p .. p + W - 1 in the lanes of T; pairs
+      // without a positive normal force carry none
+      auto pair_torque = [=](auto tag, std::size_t p, const ContactParams& prm) __attribute__((always_inline)) {
+        using T = decltype(tag);
+        constexpr std::size_t W = sizeof(T) / sizeof(double);
+        T ri, rj, zi, zj, wpi, wpj, ii, ij, wi, wj;
+        auto put = [](T& v, std::size_t l, double x) {
+          if constexpr (W == 1) v = x; else v[l] = x;
+        };
+        for (std::size_t l = 0; l < W; ++l) {
+          const index_t i = pi[p + l], j = pj[p + l];
+          put(ri, l, hot[i].r); put(rj, l, hot[j].r); put(wi, l, hot[i].w); put(wj, l, hot[j].w);
+          put(zi, l, zr[i]); put(zj, l, zr[j]); put(wpi, l, wp[i]); put(wpj, l, wp[j]);
+          put(ii, l, inv_i[i]); put(ij, l, inv_i[j]);
+        }
+        T f, d;
+        if constexpr (W == 1) { f = fn[p]; d = dl[p]; } else { f = load(fn + p); d = load(dl + p); }
+        KinematicsT<T> k{};
+        k.delta = d; k.dt = dt;
+        k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
+        k.spin = wi - wj;
+        const T share = select(zi > zj, zi, zj);
+        const RollingInputT<T> in{f, wpi - wpj, (ii + ij) * share};
+        const T m = Model::Rolling::torque(prm.rolling, k, in);
+        const auto unloaded = f <= splat<T>(0.0);
+        // equal and opposite on j
+        return std::pair<T, T>{select(unloaded, splat<T>(0.0), m), select(unloaded, splat<T>(0.0), -m)};
+      };
+      auto one = [=](std::size_t p) __attribute__((always_inline)) {
+        const auto [mi, mj] = pair_torque(0.0, p, table[param[p]]);
+        troll[p] = mi; ts[2 * p] = mi; ts[2 * p + 1] = mj;
+      };
+      constexpr std::size_t W = simd_width;
+      const std::size_t blocks = w.n_materials == 1 ? np / W : 0;
+      const ContactParams prm = table[0];
+      parallel_for(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
+        const std::size_t p = blk * W;
+        const auto [mi, mj] = pair_torque(vdouble{}, p, prm);
+        store(troll + p, mi);
+        for (std::size_t l = 0; l < W; ++l) { ts[2 * (p + l)] = mi[l]; ts[2 * (p + l) + 1] = mj[l]; }
       });
+      if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
+      else parallel_for(np, one);
       // per grain: its pairs in ascending order, then its walls (ascending wall order)
       const std::uint32_t* off = w.by_grain.offset.data();
       const std::uint32_t* ent = w.by_grain.entry.data();
@@ -273,7 +378,7 @@ struct Stepper {
           ContactKinematics kin{};
           kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = hot[k].r; kin.r_lever = hot[k].r;
           kin.spin = hot[k].w;
-          const RollingInput in{wfn[q], wp[k], inv_i[k] * zr[k]};
+          const RollingInput in{wfn[q], wp[k], inv_i[k] * zr[k]};  // the wall does not turn
           wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
           tk += wtroll[q];
         }
