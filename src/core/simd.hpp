@@ -9,6 +9,8 @@
 // gives a mask of 0 / -1 lanes, and `m ? a : b` picks lane by lane.
 #pragma once
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 #if defined(__AVX__) || defined(__SSE2__)
@@ -81,7 +83,80 @@ inline vdouble sign_of(vdouble v) {
 typedef double vdouble4 __attribute__((vector_size(32)));
 inline vdouble4 load4(const double* p) { vdouble4 v; std::memcpy(&v, p, sizeof v); return v; }
 
+// Records of four consecutive doubles (a packed grain, a SideForce) to and from lanes:
+// gather4 puts field f of the record at rec[l] + offset into lane l of out[f]; scatter4 is the
+// reverse. A transpose in registers: W wide loads or stores instead of 4 W scalar ones.
+typedef long long vindex __attribute__((vector_size(8 * simd_width)));
+#if defined(__AVX__)
+// 4 x 4 transpose: row l of the result is column l of the input
+inline void transpose4x4(vdouble a, vdouble b, vdouble c, vdouble d, vdouble out[4]) {
+  const vdouble t0 = __builtin_shuffle(a, b, vindex{0, 4, 2, 6});  // a0 b0 a2 b2
+  const vdouble t1 = __builtin_shuffle(a, b, vindex{1, 5, 3, 7});  // a1 b1 a3 b3
+  const vdouble t2 = __builtin_shuffle(c, d, vindex{0, 4, 2, 6});  // c0 d0 c2 d2
+  const vdouble t3 = __builtin_shuffle(c, d, vindex{1, 5, 3, 7});  // c1 d1 c3 d3
+  out[0] = __builtin_shuffle(t0, t2, vindex{0, 1, 4, 5});
+  out[1] = __builtin_shuffle(t1, t3, vindex{0, 1, 4, 5});
+  out[2] = __builtin_shuffle(t0, t2, vindex{2, 3, 6, 7});
+  out[3] = __builtin_shuffle(t1, t3, vindex{2, 3, 6, 7});
+}
+#endif
+
 inline vdouble load(const double* p) { vdouble v; std::memcpy(&v, p, sizeof v); return v; }
 inline void store(double* p, vdouble v) { std::memcpy(p, &v, sizeof v); }
+
+// Written out lane by lane (no loops over lanes): a loop over an array of lanes made GCC copy
+// the records through the stack.
+inline void gather4(const double* const rec[simd_width], std::size_t offset, vdouble out[4]) {
+#if defined(__AVX__)
+  transpose4x4(load(rec[0] + offset), load(rec[1] + offset), load(rec[2] + offset),
+               load(rec[3] + offset), out);
+#else
+  const vdouble lo0 = load(rec[0] + offset), hi0 = load(rec[0] + offset + 2);
+  const vdouble lo1 = load(rec[1] + offset), hi1 = load(rec[1] + offset + 2);
+  out[0] = __builtin_shuffle(lo0, lo1, vindex{0, 2});
+  out[1] = __builtin_shuffle(lo0, lo1, vindex{1, 3});
+  out[2] = __builtin_shuffle(hi0, hi1, vindex{0, 2});
+  out[3] = __builtin_shuffle(hi0, hi1, vindex{1, 3});
+#endif
+}
+
+inline void scatter4(vdouble f0, vdouble f1, vdouble f2, vdouble f3, double* const rec[simd_width]) {
+#if defined(__AVX__)
+  vdouble r[4];
+  transpose4x4(f0, f1, f2, f3, r);
+  store(rec[0], r[0]); store(rec[1], r[1]); store(rec[2], r[2]); store(rec[3], r[3]);
+#else
+  store(rec[0], __builtin_shuffle(f0, f1, vindex{0, 2})); store(rec[0] + 2, __builtin_shuffle(f2, f3, vindex{0, 2}));
+  store(rec[1], __builtin_shuffle(f0, f1, vindex{1, 3})); store(rec[1] + 2, __builtin_shuffle(f2, f3, vindex{1, 3}));
+#endif
+}
+
+// A mask's lanes as 32-bit 1 / 0 (the int32 flags of ContactArrays::slip).
+typedef int vint32 __attribute__((vector_size(4 * simd_width)));
+inline void store_flags(std::int32_t* p, vmask m) {
+  const vint32 v = -__builtin_convertvector(m, vint32);
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Writes a0 b0 a1 b1 ... (2 W doubles).
+inline void store_interleaved(double* p, vdouble a, vdouble b) {
+#if defined(__AVX__)
+  const vdouble lo = __builtin_shuffle(a, b, vindex{0, 4, 1, 5});
+  const vdouble hi = __builtin_shuffle(a, b, vindex{2, 6, 3, 7});
+#else
+  const vdouble lo = __builtin_shuffle(a, b, vindex{0, 2});
+  const vdouble hi = __builtin_shuffle(a, b, vindex{1, 3});
+#endif
+  std::memcpy(p, &lo, sizeof lo);
+  std::memcpy(p + simd_width, &hi, sizeof hi);
+}
+
+// The largest lane.
+inline double max_lane(vdouble v) {
+  double m = v[0];
+  for (int l = 1; l < simd_width; ++l) m = v[l] > m ? v[l] : m;
+  return m;
+}
+
 
 }  // namespace dem2d

@@ -89,17 +89,37 @@ struct Stepper {
     const double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     const double *ax = w.ax.data(), *ay = w.ay.data(), *al = w.alpha.data();
     const double *xr = w.x_ref.data(), *yr = w.y_ref.data();
-    const index_t* mat = w.material.data();
-    return parallel_max(n, [=](std::size_t k) __attribute__((always_inline)) {
+    // simd_width grains at a time, written as records by a transpose; the rest one by one
+    constexpr std::size_t W = simd_width;
+    const std::size_t blocks = n / W;
+    double m = parallel_max(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
+      const std::size_t k = blk * W;
+      const vdouble X = load(x + k), Y = load(y + k);
+      const vdouble VX = load(vx + k) + load(ax + k) * h;
+      const vdouble VY = load(vy + k) + load(ay + k) * h;
+      const vdouble WW = load(om + k) + load(al + k) * h;
+      double* rec[W];
+#pragma GCC unroll 4
+      for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].x;
+      scatter4(X, Y, load(r + k), VX, rec);
+#pragma GCC unroll 4
+      for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].vy;
+      scatter4(VY, WW, vdouble{}, vdouble{}, rec);
+      const vdouble dx = X - load(xr + k), dy = Y - load(yr + k);
+      return max_lane(dx * dx + dy * dy);
+    });
+    for (std::size_t k = blocks * W; k < n; ++k) {
       HotGrain& o = hot[k];
       o.x = x[k]; o.y = y[k]; o.r = r[k];
       o.vx = vx[k] + ax[k] * h;
       o.vy = vy[k] + ay[k] * h;
       o.w = om[k] + al[k] * h;
-      o.mat = mat[k];
+      o.pad0 = o.pad1 = 0.0;
       const double dx = o.x - xr[k], dy = o.y - yr[k];
-      return dx * dx + dy * dy;
-    });
+      const double d2 = dx * dx + dy * dy;
+      m = d2 > m ? d2 : m;
+    }
+    return m;
   }
 
   // Stage 3 for grain pairs and grain-wall pairs.
@@ -165,13 +185,13 @@ struct Stepper {
     const ContactParams prm = table[0];
     auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
       const std::size_t p0 = blk * W;
-      vdouble ax, ay, ar, avx, avy, aw, bx, by, br, bvx, bvy, bw;
-      for (std::size_t l = 0; l < W; ++l) {
-        const HotGrain& a = hot[pi[p0 + l]];
-        const HotGrain& b = hot[pj[p0 + l]];
-        ax[l] = a.x; ay[l] = a.y; ar[l] = a.r; avx[l] = a.vx; avy[l] = a.vy; aw[l] = a.w;
-        bx[l] = b.x; by[l] = b.y; br[l] = b.r; bvx[l] = b.vx; bvy[l] = b.vy; bw[l] = b.w;
-      }
+      const double* ra[W]; const double* rb[W];
+#pragma GCC unroll 4
+      for (std::size_t l = 0; l < W; ++l) { ra[l] = &hot[pi[p0 + l]].x; rb[l] = &hot[pj[p0 + l]].x; }
+      vdouble A[4], A2[4], B[4], B2[4];  // (x, y, r, vx) and (vy, w, -, -) of i and of j
+      gather4(ra, 0, A); gather4(ra, 4, A2); gather4(rb, 0, B); gather4(rb, 4, B2);
+      const vdouble ax = A[0], ay = A[1], ar = A[2], avx = A[3], avy = A2[0], aw = A2[1];
+      const vdouble bx = B[0], by = B[1], br = B[2], bvx = B[3], bvy = B2[0], bw = B2[1];
       int f = 0;
       detail::PairResultT<vdouble> r;
       typename Model::template HistoryT<vdouble> h{};
@@ -187,18 +207,15 @@ struct Stepper {
       const vdouble fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       const vdouble ti = ar * r.ft, tj = br * r.ft;
       const vdouble loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
-      for (std::size_t l = 0; l < W; ++l) {
-        const std::size_t p = p0 + l;
-        if (touch[l]) {
-          force[2 * p] = SideForce{fx[l], fy[l], ti[l], loaded[l]};
-          force[2 * p + 1] = SideForce{-fx[l], -fy[l], tj[l], loaded[l]};
-          slip[p] = r.slip[l] != 0;
-        } else {
-          force[2 * p] = SideForce{0, 0, 0, 0};
-          force[2 * p + 1] = SideForce{0, 0, 0, 0};
-          slip[p] = 0;
-        }
-      }
+      // the records of i (2p) and j (2p + 1); pairs apart carry zeros
+      double* si[W]; double* sj[W];
+#pragma GCC unroll 4
+      for (std::size_t l = 0; l < W; ++l) { si[l] = &force[2 * (p0 + l)].fx; sj[l] = &force[2 * (p0 + l) + 1].fx; }
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, ti, zero),
+               select(touch, loaded, zero), si);
+      scatter4(select(touch, -fx, zero), select(touch, -fy, zero), select(touch, tj, zero),
+               select(touch, loaded, zero), sj);
+      store_flags(slip + p0, touch & r.slip);
       return f;
     };
     const std::size_t blocks = np / W;
@@ -266,6 +283,14 @@ struct Stepper {
     const double* wfn = w.cw.fn.data();
     const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
     const double dt = w.dt;
+    // the few grains that touch a wall add its forces out of line, so the loop over all
+    // grains stays short
+    auto add_walls = [=](std::size_t k, double& fx, double& fy, double& t, double& z) __attribute__((noinline)) {
+      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
+        fx += wfx[q]; fy += wfy[q]; t += wti[q];
+        if constexpr (roll) z += wfn[q] > 0.0 ? 1.0 : 0.0;
+      }
+    };
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
       // (fx, fy, t, loaded) of the grain's pairs summed field by field in one register:
       // each field is the sum in ascending pair order, as four scalar sums would give
@@ -273,10 +298,7 @@ struct Stepper {
       for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) sum += load4(&sf[ent[e]].fx);
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
-      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
-        fx += wfx[q]; fy += wfy[q]; t += wti[q];
-        if constexpr (roll) z += wfn[q] > 0.0 ? 1.0 : 0.0;
-      }
+      if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
       if constexpr (roll) { wp[k] = omega[k] + t * inv_i[k] * dt; zr[k] = z; }
     });
@@ -356,7 +378,7 @@ struct Stepper {
         const std::size_t p = blk * W;
         const auto [mi, mj] = pair_torque(vdouble{}, p, prm);
         store(troll + p, mi);
-        for (std::size_t l = 0; l < W; ++l) { ts[2 * (p + l)] = mi[l]; ts[2 * (p + l) + 1] = mj[l]; }
+        store_interleaved(ts + 2 * p, mi, mj);
       });
       if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
       else parallel_for(np, one);
@@ -369,10 +391,7 @@ struct Stepper {
       const double* wfn = w.cw.fn.data(); const double* wdl = w.cw.delta.data();
       double* wtroll = w.cw.troll.data();
       double* gt = g.torque.data();
-      parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
-        double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += ts[ent[e]];
-        double tk = gt[k] + t;
+      auto add_walls = [=](std::size_t k, double tk) __attribute__((noinline)) {
         for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
           if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
           ContactKinematics kin{};
@@ -382,7 +401,13 @@ struct Stepper {
           wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
           tk += wtroll[q];
         }
-        gt[k] = tk;
+        return tk;
+      };
+      parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
+        double t = 0;
+        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += ts[ent[e]];
+        const double tk = gt[k] + t;
+        gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
       });
     }
   }

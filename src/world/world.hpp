@@ -17,10 +17,11 @@ namespace dem2d {
 
 // What the pair loop reads of a grain, packed in one cache line: the loop visits grains in
 // pair order, so one line per grain instead of six arrays (hot data apart from cold).
+// Two records of four doubles, so the pair loop reads simd_width grains with wide loads and a
+// transpose (core/simd.hpp, gather4).
 struct alignas(64) HotGrain {
-  double x, y, r, vx, vy, w;  // position, radius, velocities at the integer step (eq. 2.20)
-  std::int32_t mat = 0, pad = 0;
-  double pad2 = 0;
+  double x, y, r, vx;       // position, radius, velocity at the integer step (eq. 2.20)
+  double vy, w, pad0, pad1;
 };
 
 // What the gather reads of one side of a grain pair: the force and torque on that grain, and
