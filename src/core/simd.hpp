@@ -83,7 +83,7 @@ inline vdouble sign_of(vdouble v) {
 typedef double vdouble4 __attribute__((vector_size(32)));
 inline vdouble4 load4(const double* p) { vdouble4 v; std::memcpy(&v, p, sizeof v); return v; }
 
-// Records of four consecutive doubles (a packed grain, a SideForce) to and from lanes:
+// Records of four consecutive doubles (a packed grain, a PairForce) to and from lanes:
 // gather4 puts field f of the record at rec[l] + offset into lane l of out[f]; scatter4 is the
 // reverse. A transpose in registers: W wide loads or stores instead of 4 W scalar ones.
 typedef long long vindex __attribute__((vector_size(8 * simd_width)));
@@ -136,19 +136,6 @@ typedef int vint32 __attribute__((vector_size(4 * simd_width)));
 inline void store_flags(std::int32_t* p, vmask m) {
   const vint32 v = -__builtin_convertvector(m, vint32);
   std::memcpy(p, &v, sizeof v);
-}
-
-// Writes a0 b0 a1 b1 ... (2 W doubles).
-inline void store_interleaved(double* p, vdouble a, vdouble b) {
-#if defined(__AVX__)
-  const vdouble lo = __builtin_shuffle(a, b, vindex{0, 4, 1, 5});
-  const vdouble hi = __builtin_shuffle(a, b, vindex{2, 6, 3, 7});
-#else
-  const vdouble lo = __builtin_shuffle(a, b, vindex{0, 2});
-  const vdouble hi = __builtin_shuffle(a, b, vindex{1, 3});
-#endif
-  std::memcpy(p, &lo, sizeof lo);
-  std::memcpy(p + simd_width, &hi, sizeof hi);
 }
 
 // The largest lane.

@@ -144,7 +144,7 @@ struct Stepper {
     double* fn = c.fn.data(); double* ft = c.ft.data(); double* dl = c.delta.data();
     double* nxs = c.nx.data(); double* nys = c.ny.data();
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
-    SideForce* force = c.force.data();
+    PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
     const std::int32_t* param = c.param.data();
     // one pair
@@ -161,8 +161,7 @@ struct Stepper {
       if constexpr (Model::has_history) dsa[p] = h.ds;
       if (!touch) {
         fn[p] = ft[p] = dl[p] = 0.0;
-        force[2 * p] = SideForce{0, 0, 0, 0};
-        force[2 * p + 1] = SideForce{0, 0, 0, 0};
+        force[p] = PairForce{0, 0, 0, 0};
         slip[p] = 0;
         return 0;
       }
@@ -171,8 +170,7 @@ struct Stepper {
       const double fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       // `loaded` is read only by the rolling limiter; models without rolling leave it 0
       const double loaded = Model::Rolling::active && r.fn > 0.0 ? 1.0 : 0.0;
-      force[2 * p] = SideForce{fx, fy, a.r * r.ft, loaded};
-      force[2 * p + 1] = SideForce{-fx, -fy, b.r * r.ft, loaded};
+      force[p] = PairForce{fx, fy, r.ft, loaded};
       slip[p] = r.slip;
       return f;
     };
@@ -205,16 +203,13 @@ struct Stepper {
       store(dl + p0, select(touch, r.delta, zero));
       store(nxs + p0, r.nx); store(nys + p0, r.ny);  // read only where delta > 0
       const vdouble fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      const vdouble ti = ar * r.ft, tj = br * r.ft;
       const vdouble loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
-      // the records of i (2p) and j (2p + 1); pairs apart carry zeros
-      double* si[W]; double* sj[W];
+      // the records of the W pairs; pairs apart carry zeros
+      double* rec[W];
 #pragma GCC unroll 4
-      for (std::size_t l = 0; l < W; ++l) { si[l] = &force[2 * (p0 + l)].fx; sj[l] = &force[2 * (p0 + l) + 1].fx; }
-      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, ti, zero),
-               select(touch, loaded, zero), si);
-      scatter4(select(touch, -fx, zero), select(touch, -fy, zero), select(touch, tj, zero),
-               select(touch, loaded, zero), sj);
+      for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero),
+               select(touch, loaded, zero), rec);
       store_flags(slip + p0, touch & r.slip);
       return f;
     };
@@ -263,14 +258,15 @@ struct Stepper {
   // force, then its walls in ascending wall order), and wall loads. With rolling resistance
   // the same pass counts each grain's touching contacts and predicts its spin at the end of
   // the step under every other torque (inputs of stage 5).
-  static_assert(sizeof(SideForce) == 4 * sizeof(double) && offsetof(SideForce, fx) == 0,
-                "gather sums a SideForce as four doubles");
+  static_assert(sizeof(PairForce) == 4 * sizeof(double) && offsetof(PairForce, fx) == 0,
+                "the gather reads a PairForce as four doubles");
   static void gather(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
     const std::uint32_t* off = w.by_grain.offset.data();
     const std::uint32_t* ent = w.by_grain.entry.data();
-    const SideForce* sf = w.cg.force.data();
+    const PairForce* pf = w.cg.force.data();
+    const double* rad = g.r.data();
     const std::uint32_t* woff = w.wall_offset.data();
     const double* wfx = w.cw.fx.data(); const double* wfy = w.cw.fy.data(); const double* wti = w.cw.ti.data();
     const bool body = !w.body_ax.empty();
@@ -292,10 +288,13 @@ struct Stepper {
       }
     };
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
-      // (fx, fy, t, loaded) of the grain's pairs summed field by field in one register:
-      // each field is the sum in ascending pair order, as four scalar sums would give
+      // the grain's pairs summed field by field in one register: each field is the sum in
+      // ascending pair order, as four scalar sums would give
+      // (fx, fy, Ft, loaded) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
       vdouble4 sum{};
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) sum += load4(&sf[ent[e]].fx);
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e)
+        sum += load4(&pf[ent[e] >> 1].fx) * side[ent[e] & 1u];
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
@@ -337,7 +336,7 @@ struct Stepper {
       const double* inv_i = g.inv_i.data();
       const ContactParams* table = w.pair_params.data();
       const std::int32_t* param = c.param.data();
-      double* troll = c.troll.data(); double* ts = c.troll_side.data();
+      double* troll = c.troll.data();
       const double dt = w.dt;
       // the torque of pair p, or of the W pairs p .. p + W - 1 in the lanes of T; pairs
       // without a positive normal force carry none
@@ -363,22 +362,17 @@ struct Stepper {
         const T share = select(zi > zj, zi, zj);
         const RollingInputT<T> in{f, wpi - wpj, (ii + ij) * share};
         const T m = Model::Rolling::torque(prm.rolling, k, in);
-        const auto unloaded = f <= splat<T>(0.0);
-        // equal and opposite on j
-        return std::pair<T, T>{select(unloaded, splat<T>(0.0), m), select(unloaded, splat<T>(0.0), -m)};
+        return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
       };
       auto one = [=](std::size_t p) __attribute__((always_inline)) {
-        const auto [mi, mj] = pair_torque(0.0, p, table[param[p]]);
-        troll[p] = mi; ts[2 * p] = mi; ts[2 * p + 1] = mj;
+        troll[p] = pair_torque(0.0, p, table[param[p]]);
       };
       constexpr std::size_t W = simd_width;
       const std::size_t blocks = w.n_materials == 1 ? np / W : 0;
       const ContactParams prm = table[0];
       parallel_for(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
         const std::size_t p = blk * W;
-        const auto [mi, mj] = pair_torque(vdouble{}, p, prm);
-        store(troll + p, mi);
-        store_interleaved(ts + 2 * p, mi, mj);
+        store(troll + p, pair_torque(vdouble{}, p, prm));
       });
       if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
       else parallel_for(np, one);
@@ -405,7 +399,10 @@ struct Stepper {
       };
       parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
         double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += ts[ent[e]];
+        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
+          const double m = troll[ent[e] >> 1];
+          t += (ent[e] & 1u) ? -m : m;
+        }
         const double tk = gt[k] + t;
         gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
       });

@@ -24,23 +24,22 @@ struct alignas(64) HotGrain {
   double vy, w, pad0, pad1;
 };
 
-// What the gather reads of one side of a grain pair: the force and torque on that grain, and
-// 1 if the normal force is positive (the rolling limiter counts such contacts per grain;
-// models without rolling resistance leave it 0).
-// Each pair stores two, at 2p (on i) and 2p + 1 (on j), so a gather index entry
-// (p << 1 | side) is the slot itself and the gather is plain sums per entry, with no sign
-// flips or torque selection (the j side holds -F and its own torque, exactly).
-struct SideForce {
-  double fx, fy, t, loaded;
+// What the gather reads of a grain pair: the contact force on i (on j it is the opposite),
+// the tangential force Ft, and 1 if the normal force is positive (the rolling limiter counts
+// such contacts per grain; models without rolling resistance leave it 0). One record per pair,
+// read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and (-1, -1, r_j, 1)
+// for j, which gives exactly the products and sums of a record per side (each grain's torque
+// is its own radius times Ft, eq. 2.14) from half the memory.
+struct PairForce {
+  double fx, fy, ft, loaded;
 };
 
 // Per-contact results and history of one pair list (grain-grain, or grain-wall).
 struct ContactArrays {
   std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
   std::vector<double> fx, fy, ti, tj;         // wall contacts: force on the grain, torque
-  std::vector<SideForce> force;               // grain pairs: 2p on i, 2p + 1 on j
-  std::vector<double> troll;                  // rolling torque on the first body
-  std::vector<double> troll_side;             // grain pairs: 2p on i (troll), 2p + 1 on j (-troll)
+  std::vector<PairForce> force;               // grain pairs: force on i, Ft, loaded
+  std::vector<double> troll;                  // rolling torque on the first body (on j: -troll)
   std::vector<double> ds;                     // tangential spring history (empty if none)
   // 1 when slipping. An int, not a byte: a byte store may alias anything, so in the pair
   // loop it made the compiler reload every captured pointer after it.
@@ -48,10 +47,9 @@ struct ContactArrays {
   std::vector<std::int32_t> param;            // grain pairs: index into World::pair_params
   void resize(std::size_t n, bool history, bool rolling) {
     for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti, &tj}) v->assign(n, 0.0);
-    force.assign(2 * n, SideForce{0, 0, 0, 0});
+    force.assign(n, PairForce{0, 0, 0, 0});
     param.assign(n, 0);
     troll.assign(rolling ? n : 0, 0.0);
-    troll_side.assign(rolling ? 2 * n : 0, 0.0);
     if (history) ds.resize(n, 0.0); else ds.clear();
     slip.assign(n, 0);
   }
