@@ -273,9 +273,9 @@ struct Stepper {
     const double* bax = w.body_ax.data(); const double* bay = w.body_ay.data(); const double* mass = g.mass.data();
     double* gfx = g.fx.data(); double* gfy = g.fy.data(); double* gt = g.torque.data();
     constexpr bool roll = Model::Rolling::active;
-    if constexpr (roll) { w.inv_i_roll.resize(n); w.roll_contacts.resize(n); }
-    double* wp = roll ? w.inv_i_roll.data() : nullptr;      // predicted spin
-    double* zr = roll ? w.roll_contacts.data() : nullptr;   // touching contacts
+    if constexpr (roll) w.roll.resize(n);
+    RollGrain* rg = roll ? w.roll.data() : nullptr;
+    const HotGrain* hot = w.hot.data();
     const double* wfn = w.cw.fn.data();
     const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
     const double dt = w.dt;
@@ -299,7 +299,7 @@ struct Stepper {
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
-      if constexpr (roll) { wp[k] = omega[k] + t * inv_i[k] * dt; zr[k] = z; }
+      if constexpr (roll) rg[k] = RollGrain{rad[k], hot[k].w, omega[k] + t * inv_i[k] * dt, z, inv_i[k], 0, 0, 0};
     });
     for (auto& wl : w.walls) { wl.force.setZero(); wl.moment_a = 0.0; wl.n_contacts = 0; }
     const ContactArrays& cw = w.cw;
@@ -324,55 +324,50 @@ struct Stepper {
       Grains& g = w.g;
       const std::size_t n = g.size();
       const std::size_t np = w.pairs.size();
-      const double* wp = w.inv_i_roll.data();
       // Each of a grain's z rolling contacts may use only 1/z of the torque that stops its
       // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
       // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
-      const double* zr = w.roll_contacts.data();
+      const RollGrain* rg = w.roll.data();
       ContactArrays& c = w.cg;
       const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
-      const HotGrain* hot = w.hot.data();
       const double* fn = c.fn.data(); const double* dl = c.delta.data();
-      const double* inv_i = g.inv_i.data();
       const ContactParams* table = w.pair_params.data();
       const std::int32_t* param = c.param.data();
       double* troll = c.troll.data();
       const double dt = w.dt;
-      // the torque of pair p, or of the W pairs p .. p + W - 1 in the lanes of T; pairs
-      // without a positive normal force carry none
-      auto pair_torque = [=](auto tag, std::size_t p, const ContactParams& prm) __attribute__((always_inline)) {
-        using T = decltype(tag);
-        constexpr std::size_t W = sizeof(T) / sizeof(double);
-        T ri, rj, zi, zj, wpi, wpj, ii, ij, wi, wj;
-        auto put = [](T& v, std::size_t l, double x) {
-          if constexpr (W == 1) v = x; else v[l] = x;
-        };
-        for (std::size_t l = 0; l < W; ++l) {
-          const index_t i = pi[p + l], j = pj[p + l];
-          put(ri, l, hot[i].r); put(rj, l, hot[j].r); put(wi, l, hot[i].w); put(wj, l, hot[j].w);
-          put(zi, l, zr[i]); put(zj, l, zr[j]); put(wpi, l, wp[i]); put(wpj, l, wp[j]);
-          put(ii, l, inv_i[i]); put(ij, l, inv_i[j]);
-        }
-        T f, d;
-        if constexpr (W == 1) { f = fn[p]; d = dl[p]; } else { f = load(fn + p); d = load(dl + p); }
+      // the torque on i of a pair from its two grains' records; pairs without a positive
+      // normal force carry none
+      auto torque = [=](const ContactParams& prm, auto f, auto d, const auto* A, const auto* B) __attribute__((always_inline)) {
+        using T = std::decay_t<decltype(f)>;
+        // A, B: (r, w, spin_pred, contacts) and (inv_i, -, -, -) of i and j
+        const T ri = A[0], rj = B[0];
         KinematicsT<T> k{};
         k.delta = d; k.dt = dt;
         k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
-        k.spin = wi - wj;
-        const T share = select(zi > zj, zi, zj);
-        const RollingInputT<T> in{f, wpi - wpj, (ii + ij) * share};
+        k.spin = A[1] - B[1];
+        const T share = select(A[3] > B[3], A[3], B[3]);
+        const RollingInputT<T> in{f, A[2] - B[2], (A[4] + B[4]) * share};
         const T m = Model::Rolling::torque(prm.rolling, k, in);
         return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
       };
       auto one = [=](std::size_t p) __attribute__((always_inline)) {
-        troll[p] = pair_torque(0.0, p, table[param[p]]);
+        const RollGrain& a = rg[pi[p]];
+        const RollGrain& b = rg[pj[p]];
+        const double A[5] = {a.r, a.w, a.spin_pred, a.contacts, a.inv_i};
+        const double B[5] = {b.r, b.w, b.spin_pred, b.contacts, b.inv_i};
+        troll[p] = torque(table[param[p]], fn[p], dl[p], A, B);
       };
       constexpr std::size_t W = simd_width;
       const std::size_t blocks = w.n_materials == 1 ? np / W : 0;
       const ContactParams prm = table[0];
       parallel_for(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
         const std::size_t p = blk * W;
-        store(troll + p, pair_torque(vdouble{}, p, prm));
+        const double* ra[W]; const double* rb[W];
+#pragma GCC unroll 4
+        for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
+        vdouble A[8], B[8];
+        gather4(ra, 0, A); gather4(ra, 4, A + 4); gather4(rb, 0, B); gather4(rb, 4, B + 4);
+        store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
       });
       if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
       else parallel_for(np, one);
@@ -389,9 +384,10 @@ struct Stepper {
         for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
           if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
           ContactKinematics kin{};
-          kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = hot[k].r; kin.r_lever = hot[k].r;
-          kin.spin = hot[k].w;
-          const RollingInput in{wfn[q], wp[k], inv_i[k] * zr[k]};  // the wall does not turn
+          const RollGrain& a = rg[k];
+          kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = a.r; kin.r_lever = a.r;
+          kin.spin = a.w;
+          const RollingInput in{wfn[q], a.spin_pred, a.inv_i * a.contacts};  // the wall does not turn
           wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
           tk += wtroll[q];
         }

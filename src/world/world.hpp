@@ -34,6 +34,14 @@ struct PairForce {
   double fx, fy, ft, loaded;
 };
 
+// What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) in one
+// cache line: radius, spin estimate at the integer step, the spin predicted at the end of the
+// step under every other torque, the number of loaded contacts z, and 1/I.
+struct alignas(64) RollGrain {
+  double r, w, spin_pred, contacts;
+  double inv_i, pad0, pad1, pad2;
+};
+
 // Per-contact results and history of one pair list (grain-grain, or grain-wall).
 struct ContactArrays {
   std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
@@ -64,8 +72,7 @@ struct World {
   std::vector<double> body_ax, body_ay;   // per-grain body acceleration; empty: no body force
   std::vector<double> ax, ay, alpha;      // accelerations of the last step (thesis eq. 2.20)
   std::vector<HotGrain> hot;              // packed copy for the pair loop, rewritten each step
-  std::vector<double> inv_i_roll;         // scratch: predicted spin for the rolling pass
-  std::vector<double> roll_contacts;      // scratch: rolling contacts per grain
+  std::vector<RollGrain> roll;           // what the rolling pass reads of a grain (stage 4 writes it)
   std::vector<Wall> walls;
 
   // neighbours
