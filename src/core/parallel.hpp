@@ -11,12 +11,14 @@
 
 namespace dem2d {
 
-// Loops shorter than this run on one thread.
-inline bool parallel_worth(std::size_t n) { return n >= 2048; }
+// Loops over fewer grains or pairs than this run on one thread. `work` is that number; a loop
+// over blocks of simd_width items passes the item count, so the threshold does not move with
+// the block size.
+inline bool parallel_worth(std::size_t work) { return work >= 2048; }
 
 template <class Body>
-inline void parallel_for(std::size_t n, Body&& body) {
-  if (parallel_worth(n)) {
+inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
+  if (parallel_worth(work ? work : n)) {
 #pragma omp parallel
     {
       auto b = body;
@@ -30,9 +32,9 @@ inline void parallel_for(std::size_t n, Body&& body) {
 
 // The same for a body that returns a flag; the result is the OR of all flags.
 template <class Body>
-inline int parallel_any(std::size_t n, Body&& body) {
+inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
   int flag = 0;
-  if (parallel_worth(n)) {
+  if (parallel_worth(work ? work : n)) {
 #pragma omp parallel reduction(| : flag)
     {
       auto b = body;
@@ -50,9 +52,9 @@ inline int parallel_any(std::size_t n, Body&& body) {
 // prove safe itself for many arrays. Each lane does the same IEEE operations, so the
 // results are the same bits (-march=x86-64-v2 has no FMA that could contract them).
 template <class Body>
-inline int parallel_any_simd(std::size_t n, Body&& body) {
+inline int parallel_any_simd(std::size_t n, Body&& body, std::size_t work = 0) {
   int flag = 0;
-  if (parallel_worth(n)) {
+  if (parallel_worth(work ? work : n)) {
 #pragma omp parallel
     {
       auto b = body;
@@ -68,9 +70,9 @@ inline int parallel_any_simd(std::size_t n, Body&& body) {
 
 // The largest value of body(k) (>= 0).
 template <class Body>
-inline double parallel_max(std::size_t n, Body&& body) {
+inline double parallel_max(std::size_t n, Body&& body, std::size_t work = 0) {
   double m = 0.0;
-  if (parallel_worth(n)) {
+  if (parallel_worth(work ? work : n)) {
 #pragma omp parallel reduction(max : m)
     {
       auto b = body;

@@ -107,7 +107,7 @@ struct Stepper {
       scatter4(VY, WW, vdouble{}, vdouble{}, rec);
       const vdouble dx = X - load(xr + k), dy = Y - load(yr + k);
       return max_lane(dx * dx + dy * dy);
-    });
+    }, n);
     for (std::size_t k = blocks * W; k < n; ++k) {
       HotGrain& o = hot[k];
       o.x = x[k]; o.y = y[k]; o.r = r[k];
@@ -214,7 +214,7 @@ struct Stepper {
       return f;
     };
     const std::size_t blocks = np / W;
-    int flag = parallel_any(blocks, lanes);
+    int flag = parallel_any(blocks, lanes, np);
     for (std::size_t p = blocks * W; p < np; ++p) flag |= one(p);  // the last np % W pairs
     bad |= flag;
   }
@@ -368,7 +368,7 @@ struct Stepper {
         vdouble A[8], B[8];
         gather4(ra, 0, A); gather4(ra, 4, A + 4); gather4(rb, 0, B); gather4(rb, 4, B + 4);
         store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
-      });
+      }, np);
       if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
       else parallel_for(np, one);
       // per grain: its pairs in ascending order, then its walls (ascending wall order)
