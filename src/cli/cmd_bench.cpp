@@ -93,9 +93,9 @@ void add_bench(CLI::App& app) {
     if (a->json)
       fmt::print("{{\"ns_per_particle_step\": {:.4f}, \"contacts_per_particle\": {:.4f}, \"rebuilds\": {}, "
                  "\"threads\": {}, \"peak_rss_mb\": {:.1f}, \"n\": {}, \"steps\": {}, \"model\": \"{}\", "
-                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\"}}\n",
+                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\", \"simd_width\": {}}}\n",
                  ns, cpp, w.rebuilds - rebuilds0, a->threads, rss_mb, w.n_grains(), a->steps, a->model,
-                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w));
+                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w), simd_width);
     else
       fmt::print("{} grains, {} steps, model {}, {} thread(s): {:.2f} ns per particle-step; {:.3f} contacts and "
                  "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain)\n",

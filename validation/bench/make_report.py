@@ -133,7 +133,7 @@ def cmd_record(a):
                    contacts_per_particle=j["contacts_per_particle"], rebuilds=j["rebuilds"],
                    wall_contacts=j.get("wall_contacts"), pairs_per_particle=j.get("pairs_per_particle"),
                    mass=j.get("mass"), peak_rss_mb=j["peak_rss_mb"], cpu_percent=tm["cpu_percent"],
-                   state_hash=j.get("state_hash"))
+                   state_hash=j.get("state_hash"), simd_width=j.get("simd_width"))
     rec["process_wall_s"] = tm["wall_s"]
     with open(a.runs, "a") as f:
         f.write(json.dumps(rec) + "\n")
@@ -227,6 +227,10 @@ def cmd_report(a):
     w("- dem2d: `%s`, CMAKE_BUILD_TYPE=%s, %s; git %s%s" % (
         meta["dem2d"], meta["build_type"] or "?", meta.get("compiler", ""), meta["git_rev"][:12],
         " + %d uncommitted files" % meta["git_dirty_files"] if meta["git_dirty_files"] else ""))
+    widths = sorted({r.get("simd_width") for r in runs if r.get("code") == "dem2d" and r.get("simd_width")})
+    if widths:
+        w("- dem2d pair loop: %s contacts per vector (`simd_width`; 4 = AVX2 build, -march=x86-64-v3, "
+          "2 = SSE2), as `dem2d bench --json` printed it" % " / ".join(str(x) for x in widths))
     w("- LAMMPS: %s (Debian package), inputs `lammps/in.bench` + `model_hh.in` / `model_granroll.in` of the peers, "
       "run by the peers' `run_one.sh` (2 ranks: `mpirun --bind-to core -np 2`)" % (meta.get("lammps_version") or "?"))
     w("- piles: the peers' `gen_init.py N W out 1` + `lmp -in lammps/in.prep` (nfall 90000 / 60000 / 60000, nrelax 10000, "
