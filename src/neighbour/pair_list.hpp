@@ -45,25 +45,22 @@ struct PairList {
   }
 };
 
-// For the deterministic gather: the pairs of each grain in ascending pair order. The list is
-// sorted by (i, j), so grain k's pairs as j (partners i < k) all come before its pairs as i,
-// which are one contiguous run of the list. Kept apart: `entry` lists the first kind per
-// grain (compressed rows), `row` gives the run of the second, so the gather sums each kind
-// with a fixed sign and reads no index for the run.
+// For the deterministic gather: the pairs of each grain in ascending pair order, stored as
+// (pair index << 1 | side), side 0 when the grain is i, 1 when it is j (compressed rows).
 struct GrainPairIndex {
-  std::vector<std::uint32_t> offset;  // n_grains + 1: grain k is j in pairs entry[offset[k] .. offset[k + 1])
-  std::vector<std::uint32_t> entry;   // pair indices, ascending within each grain
-  std::vector<std::uint32_t> row;     // n_grains + 1: grain k is i in pairs [row[k], row[k + 1])
+  std::vector<std::uint32_t> offset;  // n_grains + 1
+  std::vector<std::uint32_t> entry;
 
   void build(const PairList& pl, std::size_t n_grains) {
     offset.assign(n_grains + 1, 0);
-    row.assign(n_grains + 1, 0);
-    for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.j[p] + 1]; ++row[pl.i[p] + 1]; }
-    for (std::size_t g = 0; g < n_grains; ++g) { offset[g + 1] += offset[g]; row[g + 1] += row[g]; }
+    for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.i[p] + 1]; ++offset[pl.j[p] + 1]; }
+    for (std::size_t g = 0; g < n_grains; ++g) offset[g + 1] += offset[g];
     entry.resize(offset[n_grains]);
     std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-    for (std::size_t p = 0; p < pl.size(); ++p)  // ascending p keeps each grain's list sorted
-      entry[fill[pl.j[p]]++] = std::uint32_t(p);
+    for (std::size_t p = 0; p < pl.size(); ++p) {  // ascending p keeps each row sorted
+      entry[fill[pl.i[p]]++] = std::uint32_t(p << 1);
+      entry[fill[pl.j[p]]++] = std::uint32_t(p << 1 | 1u);
+    }
   }
 };
 

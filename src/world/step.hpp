@@ -265,7 +265,6 @@ struct Stepper {
     const std::size_t n = g.size();
     const std::uint32_t* off = w.by_grain.offset.data();
     const std::uint32_t* ent = w.by_grain.entry.data();
-    const std::uint32_t* row = w.by_grain.row.data();
     const PairForce* pf = w.cg.force.data();
     const double* rad = g.r.data();
     const std::uint32_t* woff = w.wall_offset.data();
@@ -291,12 +290,11 @@ struct Stepper {
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
       // ascending pair order, as four scalar sums would give
-      // (fx, fy, Ft, loaded) times (-1, -1, r_k, 1) where k is j, then (1, 1, r_k, 1) where
-      // k is i: ascending pair order (GrainPairIndex)
-      const vdouble4 as_j{-1.0, -1.0, rad[k], 1.0}, as_i{1.0, 1.0, rad[k], 1.0};
+      // (fx, fy, Ft, loaded) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
       vdouble4 sum{};
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) sum += load4(&pf[ent[e]].fx) * as_j;
-      for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) sum += load4(&pf[p].fx) * as_i;
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e)
+        sum += load4(&pf[ent[e] >> 1].fx) * side[ent[e] & 1u];
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
@@ -376,7 +374,6 @@ struct Stepper {
       // per grain: its pairs in ascending order, then its walls (ascending wall order)
       const std::uint32_t* off = w.by_grain.offset.data();
       const std::uint32_t* ent = w.by_grain.entry.data();
-      const std::uint32_t* row = w.by_grain.row.data();
       const std::uint32_t* woff = w.wall_offset.data();
       const index_t* wwall = w.wwall.data();
       const Wall* walls = w.walls.data();
@@ -398,8 +395,10 @@ struct Stepper {
       };
       parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
         double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += -troll[ent[e]];  // k is j
-        for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) t += troll[p];          // k is i
+        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
+          const double m = troll[ent[e] >> 1];
+          t += (ent[e] & 1u) ? -m : m;
+        }
         const double tk = gt[k] + t;
         gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
       });
