@@ -8,13 +8,15 @@
 // address never escapes keeps them in registers.
 #pragma once
 #include <cstddef>
+#include <omp.h>
 
 namespace dem2d {
 
 // Loops over fewer grains or pairs than this run on one thread. `work` is that number; a loop
 // over blocks of simd_width items passes the item count, so the threshold does not move with
 // the block size.
-inline bool parallel_worth(std::size_t work) { return work >= 2048; }
+// With one thread (--threads 1) no loop enters the OpenMP runtime at all.
+inline bool parallel_worth(std::size_t work) { return work >= 2048 && omp_get_max_threads() > 1; }
 
 template <class Body>
 inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
