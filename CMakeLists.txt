@@ -24,6 +24,9 @@ endif()
 set(DEM2D_ARCH ${DEM2D_ARCH_DEFAULT} CACHE STRING "-march= of the build (x86-64-v2: SSE2 lanes, x86-64-v3: AVX2 lanes)")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DEM2D_ARCH} -mno-fma -ffp-contract=off -DNDEBUG")
 message(STATUS "dem2d: -march=${DEM2D_ARCH}")
+# GCC notes that a 32-byte vector (vdouble4, core/simd.hpp) passed by value has another ABI
+# without AVX; every such function is inline in one build, so the note is noise.
+add_compile_options(-Wno-psabi)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
