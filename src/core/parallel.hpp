@@ -52,7 +52,7 @@ inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
 // parallel_any for a body that is plain arithmetic on arrays indexed by k alone (no
 // indirection, no branches): `omp simd` lets the compiler vectorise it, which it cannot
 // prove safe itself for many arrays. Each lane does the same IEEE operations, so the
-// results are the same bits (-march=x86-64-v2 has no FMA that could contract them).
+// results are the same bits (no FMA contraction: -mno-fma -ffp-contract=off, CMakeLists.txt).
 template <class Body>
 inline int parallel_any_simd(std::size_t n, Body&& body, std::size_t work = 0) {
   int flag = 0;

@@ -3,8 +3,10 @@
 //                  a_{k-1} dt/2 (eq. 2.20), packed per grain for the pair loop
 //   2 neighbours   rebuild the pair lists if the skin is used up
 //   3 contacts     every pair: kinematics -> laws -> force on the pair (parallel, no writes
-//                  to grains, so any thread count gives the same bits)
-//   4 gather       each grain sums its pairs in ascending pair order (deterministic)
+//                  to grains, so any thread count gives the same bits); simd_width pairs at
+//                  once in the lanes of vdouble, each lane with the lone pair's bits (core/simd.hpp)
+//   4 gather       each grain sums its pairs in ascending pair order (deterministic), reading
+//                  one PairForce record per pair
 //   5 rolling      only if the model has rolling resistance: predicted spins, then torques
 //   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
 //   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
