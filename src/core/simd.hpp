@@ -131,6 +131,18 @@ inline void scatter4(vdouble f0, vdouble f1, vdouble f2, vdouble f3, double* con
 #endif
 }
 
+// The same for one contact (T = double), so a loop body written once serves lanes and tail.
+inline void gather4(const double* const rec[1], std::size_t offset, double out[4]) {
+  for (int f = 0; f < 4; ++f) out[f] = rec[0][offset + f];
+}
+inline void scatter4(double f0, double f1, double f2, double f3, double* const rec[1]) {
+  rec[0][0] = f0; rec[0][1] = f1; rec[0][2] = f2; rec[0][3] = f3;
+}
+inline void store(double* p, double v) { *p = v; }
+inline double load(const double* p, double) { return *p; }
+inline vdouble load(const double* p, vdouble) { return load(p); }
+inline void store_flags(std::int32_t* p, bool m) { *p = m; }
+
 // A mask's lanes as 32-bit 1 / 0 (the int32 flags of ContactArrays::slip).
 typedef int vint32 __attribute__((vector_size(4 * simd_width)));
 inline void store_flags(std::int32_t* p, vmask m) {

@@ -149,71 +149,53 @@ struct Stepper {
     PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
     const std::int32_t* param = c.param.data();
-    // one pair
-    auto one = [=](std::size_t p) __attribute__((always_inline)) {
-      const HotGrain& a = hot[pi[p]];
-      const HotGrain& b = hot[pj[p]];
-      int f = 0;
-      detail::PairResultT<double> r;
-      typename Model::template HistoryT<double> h{};
-      if constexpr (Model::has_history) h.ds = dsa[p];
-      const bool touch = detail::pair_kernel<Model, false>(
-          table[OneMaterial ? 0 : param[p]], a.x, a.y, b.x, b.y, a.r, b.r, a.vx, a.vy, a.w, b.vx,
-          b.vy, b.w, dt, h, lim, f, r);
-      if constexpr (Model::has_history) dsa[p] = h.ds;
-      if (!touch) {
-        fn[p] = ft[p] = dl[p] = 0.0;
-        force[p] = PairForce{0, 0, 0, 0};
-        slip[p] = 0;
-        return 0;
-      }
-      fn[p] = r.fn; ft[p] = r.ft; dl[p] = r.delta; nxs[p] = r.nx; nys[p] = r.ny;
-      // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
-      const double fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      // `loaded` is read only by the rolling limiter; models without rolling leave it 0
-      const double loaded = Model::Rolling::active && r.fn > 0.0 ? 1.0 : 0.0;
-      force[p] = PairForce{fx, fy, r.ft, loaded};
-      slip[p] = r.slip;
-      return f;
-    };
-    if constexpr (!OneMaterial) {
-      bad |= parallel_any(np, one);
-      return;
-    }
-    // simd_width pairs p0 .. p0 + W - 1 in the lanes of vdouble: the same operations as `one`
-    constexpr std::size_t W = simd_width;
-    const ContactParams prm = table[0];
-    auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
-      const std::size_t p0 = blk * W;
+    // pairs p0 .. p0 + W - 1, W = 1 for T = double (one pair, any material) or simd_width for
+    // T = vdouble (the lanes share one material's parameters): one body for both, so a lane
+    // does exactly what a lone pair does
+    auto pairs_at = [=](auto tag, std::size_t p0, const ContactParams& prm) __attribute__((always_inline)) {
+      using T = decltype(tag);
+      constexpr std::size_t W = sizeof(T) / sizeof(double);
       const double* ra[W]; const double* rb[W];
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) { ra[l] = &hot[pi[p0 + l]].x; rb[l] = &hot[pj[p0 + l]].x; }
-      vdouble A[4], A2[4], B[4], B2[4];  // (x, y, r, vx) and (vy, w, -, -) of i and of j
+      T A[4], A2[4], B[4], B2[4];  // (x, y, r, vx) and (vy, w, -, -) of i and of j
       gather4(ra, 0, A); gather4(ra, 4, A2); gather4(rb, 0, B); gather4(rb, 4, B2);
-      const vdouble ax = A[0], ay = A[1], ar = A[2], avx = A[3], avy = A2[0], aw = A2[1];
-      const vdouble bx = B[0], by = B[1], br = B[2], bvx = B[3], bvy = B2[0], bw = B2[1];
       int f = 0;
-      detail::PairResultT<vdouble> r;
-      typename Model::template HistoryT<vdouble> h{};
-      if constexpr (Model::has_history) h.ds = load(dsa + p0);
-      const vmask touch = detail::pair_kernel<Model, false>(prm, ax, ay, bx, by, ar, br, avx, avy,
-                                                            aw, bvx, bvy, bw, dt, h, lim, f, r);
+      detail::PairResultT<T> r;
+      typename Model::template HistoryT<T> h{};
+      if constexpr (Model::has_history) h.ds = load(dsa + p0, T{});
+      const mask_of<T> touch = detail::pair_kernel<Model, false>(
+          prm, A[0], A[1], B[0], B[1], A[2], B[2], A[3], A2[0], A2[1], B[3], B2[0], B2[1], dt, h, lim, f, r);
       if constexpr (Model::has_history) store(dsa + p0, h.ds);
-      const vdouble zero{};
+      const T zero = splat<T>(0.0);
       store(fn + p0, select(touch, r.fn, zero));
       store(ft + p0, select(touch, r.ft, zero));
       store(dl + p0, select(touch, r.delta, zero));
       store(nxs + p0, r.nx); store(nys + p0, r.ny);  // read only where delta > 0
-      const vdouble fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      const vdouble loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
+      // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
+      const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
+      // `loaded` is read only by the rolling limiter; models without rolling leave it 0
+      const T loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
       scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero),
                select(touch, loaded, zero), rec);
-      store_flags(slip + p0, touch & r.slip);
+      store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
+    };
+    auto one = [=](std::size_t p) __attribute__((always_inline)) {
+      return pairs_at(0.0, p, table[OneMaterial ? 0 : param[p]]);
+    };
+    if constexpr (!OneMaterial) {
+      bad |= parallel_any(np, one);
+      return;
+    }
+    constexpr std::size_t W = simd_width;
+    const ContactParams prm = table[0];
+    auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
+      return pairs_at(vdouble{}, blk * W, prm);
     };
     const std::size_t blocks = np / W;
     int flag = parallel_any(blocks, lanes, np);
