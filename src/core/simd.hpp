@@ -150,7 +150,8 @@ inline void store_flags(std::int32_t* p, vmask m) {
   std::memcpy(p, &v, sizeof v);
 }
 
-// The largest lane.
+// The largest lane (the value itself for one contact or grain).
+inline double max_lane(double v) { return v; }
 inline double max_lane(vdouble v) {
   double m = v[0];
   for (int l = 1; l < simd_width; ++l) m = v[l] > m ? v[l] : m;

@@ -91,34 +91,32 @@ struct Stepper {
     const double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     const double *ax = w.ax.data(), *ay = w.ay.data(), *al = w.alpha.data();
     const double *xr = w.x_ref.data(), *yr = w.y_ref.data();
-    // simd_width grains at a time, written as records by a transpose; the rest one by one
-    constexpr std::size_t W = simd_width;
-    const std::size_t blocks = n / W;
-    double m = parallel_max(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
-      const std::size_t k = blk * W;
-      const vdouble X = load(x + k), Y = load(y + k);
-      const vdouble VX = load(vx + k) + load(ax + k) * h;
-      const vdouble VY = load(vy + k) + load(ay + k) * h;
-      const vdouble WW = load(om + k) + load(al + k) * h;
+    // grains k .. k + W - 1 (W = 1 for T = double, simd_width for vdouble), written as
+    // records (a transpose for vdouble); returns their largest squared displacement
+    auto pack_at = [=](auto tag, std::size_t k) __attribute__((always_inline)) {
+      using T = decltype(tag);
+      constexpr std::size_t W = sizeof(T) / sizeof(double);
+      const T X = load(x + k, T{}), Y = load(y + k, T{});
+      const T VX = load(vx + k, T{}) + load(ax + k, T{}) * h;
+      const T VY = load(vy + k, T{}) + load(ay + k, T{}) * h;
+      const T WW = load(om + k, T{}) + load(al + k, T{}) * h;
       double* rec[W];
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].x;
-      scatter4(X, Y, load(r + k), VX, rec);
+      scatter4(X, Y, load(r + k, T{}), VX, rec);
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].vy;
-      scatter4(VY, WW, vdouble{}, vdouble{}, rec);
-      const vdouble dx = X - load(xr + k), dy = Y - load(yr + k);
+      scatter4(VY, WW, T{}, T{}, rec);
+      const T dx = X - load(xr + k, T{}), dy = Y - load(yr + k, T{});
       return max_lane(dx * dx + dy * dy);
+    };
+    constexpr std::size_t W = simd_width;
+    const std::size_t blocks = n / W;
+    double m = parallel_max(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
+      return pack_at(vdouble{}, blk * W);
     }, n);
-    for (std::size_t k = blocks * W; k < n; ++k) {
-      HotGrain& o = hot[k];
-      o.x = x[k]; o.y = y[k]; o.r = r[k];
-      o.vx = vx[k] + ax[k] * h;
-      o.vy = vy[k] + ay[k] * h;
-      o.w = om[k] + al[k] * h;
-      o.pad0 = o.pad1 = 0.0;
-      const double dx = o.x - xr[k], dy = o.y - yr[k];
-      const double d2 = dx * dx + dy * dy;
+    for (std::size_t k = blocks * W; k < n; ++k) {  // the last n % W grains
+      const double d2 = pack_at(0.0, k);
       m = d2 > m ? d2 : m;
     }
     return m;
