@@ -114,11 +114,12 @@ Spectrum network_spectrum(const World& w) {
   struct C { int i, j; double nx, ny, ri, rj, kn, kt; };
   std::vector<C> cs;
   for (std::size_t p = 0; p < w.pairs.size(); ++p) {
-    if (w.cg.delta[p] <= 0) continue;
+    const PairState ps = w.pair_state(p);
+    if (ps.delta <= 0) continue;
     const index_t i = w.pairs.i[p], j = w.pairs.j[p];
     if (dof[i] < 0 && dof[j] < 0) continue;
     const auto& prm = w.params(i, j);
-    cs.push_back({dof[i], dof[j], w.cg.nx[p], w.cg.ny[p], w.g.r[i], w.g.r[j], prm.normal.kn, prm.tangential.ks});
+    cs.push_back({dof[i], dof[j], ps.nx, ps.ny, w.g.r[i], w.g.r[j], prm.normal.kn, prm.tangential.ks});
   }
   // scaled coordinates z = M^1/2 q: y = M^-1/2 K M^-1/2 z
   const double sm = 1.0 / std::sqrt(mass()), si = 1.0 / std::sqrt(0.5 * mass() * radius * radius);

@@ -128,7 +128,7 @@ Collision collide_pair(const ContactParams& c, TangentialLawKind law, double dt,
   double last_rel = 0;
   o.run = run_scene(s, [&](const World& w) {
     last_rel = vel_x(w, 1) - vel_x(w, 0);
-    if (!w.cg.delta.empty()) o.max_overlap = std::max(o.max_overlap, w.cg.delta[0]);
+    if (w.pairs.size() > 0) o.max_overlap = std::max(o.max_overlap, w.pair_state(0).delta);
   });
   o.e = last_rel / v0;
   return o;
@@ -199,12 +199,13 @@ Pressed pressed_pair(const ContactParams& c, TangentialLawKind law, double dt, b
     if (energy.empty()) o.energy0 = e;
     if (o.gain_step < 0 && e - o.energy0 > o.e_osc) o.gain_step = w.step;
     energy.push_back(e);
-    o.final_overlap = w.cg.delta.empty() ? 0.0 : w.cg.delta[0];
+    const PairState ps = w.pairs.size() > 0 ? w.pair_state(0) : PairState{};
+    o.final_overlap = ps.delta;
     o.max_overlap = std::max(o.max_overlap, o.final_overlap);
     o.max_spin = std::max(o.max_spin, std::fabs(spin(w, 0)));
-    if (!w.cg.fn.empty() && w.cg.fn[0] > 0) {
-      o.max_ft_ratio = std::max(o.max_ft_ratio, std::fabs(w.cg.ft[0]) / (c.tangential.mu_s * w.cg.fn[0]));
-      o.slip_steps += w.cg.slip[0];
+    if (ps.fn > 0) {
+      o.max_ft_ratio = std::max(o.max_ft_ratio, std::fabs(ps.ft) / (c.tangential.mu_s * ps.fn));
+      o.slip_steps += ps.slipping;
     }
   });
   if (!energy.empty()) {
@@ -896,10 +897,10 @@ PileRun run_pile(Scene s, long long steps) {
   PileRun o;
   o.run = run_scene(s, [&](const World& w) {
     for (std::size_t p = 0; p < w.pairs.size(); ++p)
-      if (w.cg.fn[p] > 0) {
+      if (w.cg.force[p].fn > 0) {
         ++o.contact_steps;
         o.slip_steps += w.cg.slip[p];
-        o.max_ft = std::max(o.max_ft, std::fabs(w.cg.ft[p]));
+        o.max_ft = std::max(o.max_ft, std::fabs(w.cg.force[p].ft));
       }
     for (std::size_t p = 0; p < w.wgrain.size(); ++p)
       if (w.cw.fn[p] > 0) {

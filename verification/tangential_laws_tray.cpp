@@ -77,11 +77,12 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
     // of a pair is (fx, fy); grain 1 is index 0, so always the first body)
     double fy = 0, ft_gg = 0, fw = 0;
     for (std::size_t p = 0; p < w.pairs.size(); ++p)
-      if (w.pairs.i[p] == 0 && w.cg.fn[p] > 0) {
-        fy += w.cg.force[p].fy; ft_gg = w.cg.ft[p];
+      if (w.pairs.i[p] == 0 && w.cg.force[p].fn > 0) {
+        const PairState ps = w.pair_state(p);
+        fy += w.cg.force[p].fy; ft_gg = ps.ft;
         // force on i is -Fn n + Ft s, s = (-ny, nx): vertical parts -Fn ny and Ft nx
-        o.w_normal_gg = -w.cg.fn[p] * w.cg.ny[p];
-        o.w_friction_gg = w.cg.ft[p] * w.cg.nx[p];
+        o.w_normal_gg = -ps.fn * ps.ny;
+        o.w_friction_gg = ps.ft * ps.nx;
       }
     for (std::size_t p = 0; p < w.wgrain.size(); ++p)
       if (w.wgrain[p] == 0) { fy += w.cw.fy[p]; fw += w.cw.fy[p]; }

@@ -82,17 +82,24 @@ void probe_row(const Probe& p, const World& w, double energy0, std::vector<doubl
       break;
     }
     case ProbeKind::contact: {
-      const ContactArrays* c = nullptr;
-      long q = -1;
-      if (p.spec.grains.size() == 2) { c = &w.cg; q = find_pair(w, p.spec.grains[0], p.spec.grains[1]); }
-      else { c = &w.cw; q = find_wall_pair(w, p.spec.grains[0], p.wall); }
+      const bool pair = p.spec.grains.size() == 2;
+      const long q = pair ? find_pair(w, p.spec.grains[0], p.spec.grains[1]) : find_wall_pair(w, p.spec.grains[0], p.wall);
       if (q < 0) { row.insert(row.end(), {0, 0, 0, 0, 0, 0, 0, 0, 0}); break; }
       const auto u = std::size_t(q);
+      PairState s;
+      double ds = 0.0;
+      if (pair) {
+        s = w.pair_state(u);
+        ds = w.cg.ds.empty() ? 0.0 : w.cg.ds[u];
+      } else {
+        const ContactArrays& c = w.cw;
+        s = PairState{c.delta[u], c.nx[u], c.ny[u], c.fn[u], c.ft[u], c.troll.empty() ? 0.0 : c.troll[u], c.slip[u] != 0};
+        ds = c.ds.empty() ? 0.0 : c.ds[u];
+      }
       // report forces on the lower-index grain as named first
-      const double sgn = (p.spec.grains.size() == 2 && p.spec.grains[0] > p.spec.grains[1]) ? -1.0 : 1.0;
-      row.insert(row.end(), {c->fn[u], sgn * c->ft[u], double(c->slip[u]), c->delta[u], c->ds.empty() ? 0.0 : c->ds[u],
-                             sgn * c->nx[u], sgn * c->ny[u], c->troll.empty() ? 0.0 : sgn * c->troll[u],
-                             double(c->delta[u] > 0)});
+      const double sgn = (pair && p.spec.grains[0] > p.spec.grains[1]) ? -1.0 : 1.0;
+      row.insert(row.end(), {s.fn, sgn * s.ft, double(s.slipping), s.delta, ds, sgn * s.nx, sgn * s.ny,
+                             sgn * s.torque, double(s.delta > 0)});
       break;
     }
     case ProbeKind::wall: {
@@ -111,7 +118,7 @@ void probe_row(const Probe& p, const World& w, double energy0, std::vector<doubl
     }
     case ProbeKind::contacts: {
       std::size_t sl = 0;
-      for (std::size_t q = 0; q < w.pairs.size(); ++q) sl += w.cg.delta[q] > 0 && w.cg.slip[q];
+      for (std::size_t q = 0; q < w.pairs.size(); ++q) sl += w.cg.slip[q] != 0;  // set only where touching
       const std::size_t nc = w.count_contacts();
       row.insert(row.end(), {double(nc), double(w.count_wall_contacts()), double(sl), double(w.rebuilds),
                              w.n_grains() ? 2.0 * double(nc) / double(w.n_grains()) : 0.0});

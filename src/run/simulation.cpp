@@ -188,6 +188,7 @@ void Simulation::load_checkpoint(h5::File& f) {
   w.pairs.clear();
   for (std::size_t p = 0; p < pi.size(); ++p) w.pairs.push(index_t(pi[p]), index_t(pj[p]));
   w.cg.resize(w.pairs.size(), w.has_history(), w.has_rolling());
+  w.pairs_evaluated = false;
   if (w.has_history()) w.cg.ds = f.read_doubles(c + "/pair_ds");
   index_pairs(w);
   auto wg = f.read_ints(c + "/wall_grain"), wi = f.read_ints(c + "/wall_index");
@@ -324,7 +325,7 @@ void Simulation::fail_unstable(int overlap, int not_finite) {
   } else {
     double worst = 0;
     for (std::size_t p = 0; p < w.pairs.size(); ++p) {
-      const double f = w.cg.delta[p] / std::min(w.g.r[w.pairs.i[p]], w.g.r[w.pairs.j[p]]);
+      const double f = w.pair_state(p).delta / std::min(w.g.r[w.pairs.i[p]], w.g.r[w.pairs.j[p]]);
       if (f > worst) { worst = f; grain = w.pairs.i[p]; }
     }
     for (std::size_t p = 0; p < w.wgrain.size(); ++p) {

@@ -54,6 +54,7 @@ void rebuild_pairs(World& w) {
   else if (w.method == NeighbourKind::cell_grid) w.grid.find_pairs(w.g, w.skin, w.pairs);
   // listed: the scene's pairs stay as they are
   w.cg.resize(w.pairs.size(), hist, roll);
+  w.pairs_evaluated = false;
   if (hist) {
     std::vector<std::uint64_t> keys(w.pairs.size());
     for (std::size_t p = 0; p < w.pairs.size(); ++p) keys[p] = pair_key(w.pairs.i[p], w.pairs.j[p]);

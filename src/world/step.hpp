@@ -13,6 +13,7 @@
 //   8 walls        prescribed and servo motions to t_{k+1}
 // The observer is called after stage 5, when positions, forces and v_k belong to time t_k.
 #pragma once
+#include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
 #include "walls/wall_motion.hpp"
 #include "world/neighbour_update.hpp"
@@ -48,14 +49,9 @@ inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, 
                               T vyi, T wi, T vxj, T vyj, T wj, double dt,
                               typename Model::template HistoryT<T>& h, double overlap_limit,
                               int& bad, PairResultT<T>& out) {
-  const T dx = xj - xi, dy = yj - yi;
-  const T rs = ri + rj;
-  const T d2 = dx * dx + dy * dy;
-  const mask_of<T> touch = not_of(d2 >= rs * rs);
-  const T d = sqrt_of(d2);
-  const T inv_d = 1.0 / d;
-  const T nx = dx * inv_d, ny = dy * inv_d;
-  const T delta = rs - d;
+  const ContactGeometryT<T> geo = contact_geometry(xi, yi, xj, yj, ri, rj);
+  const mask_of<T> touch = geo.touch;
+  const T nx = geo.nx, ny = geo.ny, delta = geo.delta;
   // overlap against the smaller radius (the grain's own on a wall)
   const T r_small = Wall ? ri : select(rj < ri, rj, ri);
   if (any_of(mask_of<T>(touch & (delta > overlap_limit * r_small)))) bad = 1;
@@ -65,7 +61,7 @@ inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, 
   k.vn = rvx * nx + rvy * ny;
   k.vs = -rvx * ny + rvy * nx + ri * wi + rj * wj;  // eq. 2.13 with s = n turned +90 deg
   k.spin = wi - wj;
-  k.r_eff = Wall ? ri : ri * rj / rs;
+  k.r_eff = Wall ? ri : ri * rj / (ri + rj);
   k.r_lever = Wall ? ri : 2.0 * k.r_eff;
   k.dt = dt;
   const T fn = Model::Normal::force(prm.normal, delta, k.vn);
@@ -137,12 +133,12 @@ struct Stepper {
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
     const HotGrain* hot = w.hot.data();
-    ContactArrays& c = w.cg;
     const ContactParams* table = w.pair_params.data();
+    PairArrays& c = w.cg;
     // raw pointers: stores through them cannot alias the pointers themselves (no byte
     // stores here, see ContactArrays::slip), so nothing is reloaded per pair
-    double* fn = c.fn.data(); double* ft = c.ft.data(); double* dl = c.delta.data();
-    double* nxs = c.nx.data(); double* nys = c.ny.data();
+    constexpr bool roll = Model::Rolling::active;
+    double* fn = roll ? c.fn.data() : nullptr; double* dl = roll ? c.delta.data() : nullptr;
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
     PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
@@ -166,20 +162,15 @@ struct Stepper {
           prm, A[0], A[1], B[0], B[1], A[2], B[2], A[3], A2[0], A2[1], B[3], B2[0], B2[1], dt, h, lim, f, r);
       if constexpr (Model::has_history) store(dsa + p0, h.ds);
       const T zero = splat<T>(0.0);
-      store(fn + p0, select(touch, r.fn, zero));
-      store(ft + p0, select(touch, r.ft, zero));
-      store(dl + p0, select(touch, r.delta, zero));
-      store(nxs + p0, r.nx); store(nys + p0, r.ny);  // read only where delta > 0
+      const T fn_t = select(touch, r.fn, zero);
+      if constexpr (roll) { store(fn + p0, fn_t); store(dl + p0, select(touch, r.delta, zero)); }
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
-      // `loaded` is read only by the rolling limiter; models without rolling leave it 0
-      const T loaded = Model::Rolling::active ? select(r.fn > zero, zero + 1.0, zero) : zero;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
-      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero),
-               select(touch, loaded, zero), rec);
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), fn_t, rec);
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
@@ -222,7 +213,7 @@ struct Stepper {
                                                           a.vy, a.w, vq.x(), vq.y(), 0.0, dt, h, lim, wflag, r);
       if constexpr (Model::has_history) cw.ds[p] = h.ds;
       if (!touch) {
-        cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.tj[p] = cw.delta[p] = 0.0;
+        cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.delta[p] = 0.0;
         cw.slip[p] = 0;
         continue;
       }
@@ -231,7 +222,6 @@ struct Stepper {
       cw.fx[p] = -r.fn * r.nx - r.ft * r.ny;
       cw.fy[p] = -r.fn * r.ny + r.ft * r.nx;
       cw.ti[p] = a.r * r.ft;
-      cw.tj[p] = 0.0;
     }
     bad |= wflag;
   }
@@ -272,11 +262,21 @@ struct Stepper {
     parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
       // ascending pair order, as four scalar sums would give
-      // (fx, fy, Ft, loaded) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j
-      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
+      // (fx, fy, Ft, -) times (1, 1, r_k, -) if k is i, (-1, -1, r_k, -) if k is j; with
+      // rolling the last field becomes 1 where Fn > 0 (the count z of loaded contacts)
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 0.0}, vdouble4{-1.0, -1.0, rad[k], 0.0}};
+      // blends, not a lane insert: a scalar compare of lane 3 became a branch and a
+      // vector shuffle per contact (measured 30 % slower, thesis model at N 18000)
+      using vmask4 = decltype(vdouble4{} < vdouble4{});
+      constexpr vmask4 last{0, 0, 0, -1};
+      constexpr vdouble4 one{1.0, 1.0, 1.0, 1.0}, none{};
       vdouble4 sum{};
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e)
-        sum += load4(&pf[ent[e] >> 1].fx) * side[ent[e] & 1u];
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
+        const vdouble4 f = load4(&pf[ent[e] >> 1].fx);
+        const vdouble4 term = f * side[ent[e] & 1u];
+        if constexpr (roll) sum += last ? (f > none ? one : none) : term;
+        else sum += term;
+      }
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
@@ -310,7 +310,7 @@ struct Stepper {
       // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
       // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
       const RollGrain* rg = w.roll.data();
-      ContactArrays& c = w.cg;
+      PairArrays& c = w.cg;
       const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
       const double* fn = c.fn.data(); const double* dl = c.delta.data();
       const ContactParams* table = w.pair_params.data();
@@ -376,11 +376,11 @@ struct Stepper {
         return tk;
       };
       parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
+        // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
+        // side (which is unpredictable)
+        constexpr double sign[2] = {1.0, -1.0};
         double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-          const double m = troll[ent[e] >> 1];
-          t += (ent[e] & 1u) ? -m : m;
-        }
+        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
         const double tk = gt[k] + t;
         gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
       });
@@ -415,6 +415,7 @@ struct Stepper {
     // the packed grains do not depend on the pair lists: a rebuild needs no second pack
     if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
     contacts(w, f.overlap_too_large);
+    w.pairs_evaluated = true;
     gather(w);
     rolling(w);
     return f;

@@ -1,21 +1,39 @@
 #include "world/world.hpp"
+#include "contact/contact_geometry.hpp"
 
 namespace dem2d {
+
+PairState World::pair_state(std::size_t p) const {
+  PairState s;
+  if (!pairs_evaluated) return s;
+  // the packed grains are those of the last contact stage (the next pack rewrites them)
+  const HotGrain& a = hot[std::size_t(pairs.i[p])];
+  const HotGrain& b = hot[std::size_t(pairs.j[p])];
+  const ContactGeometryT<double> geo = contact_geometry(a.x, a.y, b.x, b.y, a.r, b.r);
+  s.nx = geo.nx; s.ny = geo.ny;  // the normal also where apart, as a probe reports it
+  if (!geo.touch) return s;
+  s.delta = geo.delta;
+  s.fn = cg.force[p].fn; s.ft = cg.force[p].ft;
+  s.torque = cg.troll.empty() ? 0.0 : cg.troll[p];
+  s.slipping = cg.slip[p] != 0;
+  return s;
+}
 
 std::vector<ContactRecord> World::contact_records(bool include_walls) const {
   std::vector<ContactRecord> out;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (cg.delta[p] <= 0.0) continue;
+    const PairState s = pair_state(p);
+    if (s.delta <= 0.0) continue;
     ContactRecord c;
     c.i = pairs.i[p]; c.j = pairs.j[p];
-    c.normal = Vec2(cg.nx[p], cg.ny[p]);
+    c.normal = Vec2(s.nx, s.ny);
     const Vec2 xi(g.x[c.i], g.y[c.i]), xj(g.x[c.j], g.y[c.j]);
     c.branch = xj - xi;
     // midway through the overlap
-    c.point = xi + (g.r[c.i] - 0.5 * cg.delta[p]) * c.normal;
-    c.delta = cg.delta[p]; c.fn = cg.fn[p]; c.ft = cg.ft[p];
-    c.torque = cg.troll.empty() ? 0.0 : cg.troll[p];
-    c.slipping = cg.slip[p];
+    c.point = xi + (g.r[c.i] - 0.5 * s.delta) * c.normal;
+    c.delta = s.delta; c.fn = s.fn; c.ft = s.ft;
+    c.torque = s.torque;
+    c.slipping = s.slipping;
     out.push_back(c);
   }
   if (include_walls)
@@ -36,7 +54,7 @@ std::vector<ContactRecord> World::contact_records(bool include_walls) const {
 
 std::size_t World::count_contacts() const {
   std::size_t n = 0;
-  for (double d : cg.delta) n += d > 0.0;
+  for (std::size_t p = 0; p < pairs.size(); ++p) n += pair_state(p).delta > 0.0;
   return n;
 }
 
@@ -62,9 +80,10 @@ double World::kinetic_energy() const {
 double World::elastic_energy() const {
   double e = 0.0;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (cg.delta[p] <= 0) continue;
+    const double d = pair_state(p).delta;
+    if (d <= 0) continue;
     const auto& prm = params(pairs.i[p], pairs.j[p]);
-    e += 0.5 * prm.normal.kn * cg.delta[p] * cg.delta[p];
+    e += 0.5 * prm.normal.kn * d * d;
     if (!cg.ds.empty()) e += 0.5 * prm.tangential.ks * cg.ds[p] * cg.ds[p];
   }
   for (std::size_t p = 0; p < wgrain.size(); ++p) {

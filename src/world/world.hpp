@@ -25,13 +25,13 @@ struct alignas(64) HotGrain {
 };
 
 // What the gather reads of a grain pair: the contact force on i (on j it is the opposite),
-// the tangential force Ft, and 1 if the normal force is positive (the rolling limiter counts
-// such contacts per grain; models without rolling resistance leave it 0). One record per pair,
-// read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and (-1, -1, r_j, 1)
-// for j, which gives exactly the products and sums of a record per side (each grain's torque
-// is its own radius times Ft, eq. 2.14) from half the memory.
+// the tangential force Ft and the normal force Fn (zeros where the grains are apart). One
+// record per pair, read by both grains: the gather multiplies it by (1, 1, r_i, -) for i and
+// (-1, -1, r_j, -) for j, which gives exactly the products and sums of a record per side (each
+// grain's torque is its own radius times Ft, eq. 2.14) from half the memory; with rolling
+// resistance it also counts the pair's Fn > 0 for the limiter.
 struct PairForce {
-  double fx, fy, ft, loaded;
+  double fx, fy, ft, fn;
 };
 
 // What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) in one
@@ -42,25 +42,49 @@ struct alignas(64) RollGrain {
   double inv_i, pad0, pad1, pad2;
 };
 
-// Per-contact results and history of one pair list (grain-grain, or grain-wall).
-struct ContactArrays {
-  std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
-  std::vector<double> fx, fy, ti, tj;         // wall contacts: force on the grain, torque
-  std::vector<PairForce> force;               // grain pairs: force on i, Ft, loaded
-  std::vector<double> troll;                  // rolling torque on the first body (on j: -troll)
+// What the step keeps of each grain pair, aligned with World::pairs, and nothing more: the
+// force record the gather reads, the tangential spring history, the slip flag, and for
+// rolling models the two inputs of the rolling pass. The normal and the overlap are not
+// stored: World::pair_state recomputes them from the packed grains (contact_geometry, the
+// kernel's own operations), so a measurement sees the bits the laws saw.
+struct PairArrays {
+  std::vector<PairForce> force;
   std::vector<double> ds;                     // tangential spring history (empty if none)
+  std::vector<double> fn, delta;              // rolling models only: read by the rolling pass
+  std::vector<double> troll;                  // rolling models only: torque on i (on j: -troll)
   // 1 when slipping. An int, not a byte: a byte store may alias anything, so in the pair
   // loop it made the compiler reload every captured pointer after it.
   std::vector<std::int32_t> slip;
-  std::vector<std::int32_t> param;            // grain pairs: index into World::pair_params
+  std::vector<std::int32_t> param;            // index into World::pair_params
   void resize(std::size_t n, bool history, bool rolling) {
-    for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti, &tj}) v->assign(n, 0.0);
     force.assign(n, PairForce{0, 0, 0, 0});
+    for (auto* v : {&fn, &delta, &troll}) v->assign(rolling ? n : 0, 0.0);
     param.assign(n, 0);
+    if (history) ds.resize(n, 0.0); else ds.clear();
+    slip.assign(n, 0);
+  }
+};
+
+// Grain-wall contacts (few): every result kept, aligned with World::wgrain / wwall.
+struct ContactArrays {
+  std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
+  std::vector<double> fx, fy, ti;             // force on the grain, its torque
+  std::vector<double> troll;                  // rolling torque on the grain
+  std::vector<double> ds;                     // tangential spring history (empty if none)
+  std::vector<std::int32_t> slip;             // 1 when slipping
+  void resize(std::size_t n, bool history, bool rolling) {
+    for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti}) v->assign(n, 0.0);
     troll.assign(rolling ? n : 0, 0.0);
     if (history) ds.resize(n, 0.0); else ds.clear();
     slip.assign(n, 0);
   }
+};
+
+// A grain pair as the last contact stage saw it (cold: for measurements and checks).
+struct PairState {
+  double delta = 0, nx = 0, ny = 0;   // overlap (0 when apart), normal from i towards j (also when apart)
+  double fn = 0, ft = 0, torque = 0;  // forces, rolling torque on i
+  bool slipping = false;
 };
 
 struct World {
@@ -80,7 +104,8 @@ struct World {
   double skin = 0.0;
   PairList pairs;                 // grain-grain candidates, sorted
   GrainPairIndex by_grain;        // gather index of `pairs`
-  ContactArrays cg;               // aligned with pairs
+  PairArrays cg;                  // aligned with pairs
+  bool pairs_evaluated = false;   // cg and hot hold the last contact stage (not since a rebuild)
   std::vector<index_t> wgrain, wwall;  // grain-wall candidates, sorted by (grain, wall)
   std::vector<std::uint32_t> wall_offset;  // grain k's wall candidates: [wall_offset[k], wall_offset[k + 1])
   ContactArrays cw;               // aligned with wgrain/wwall
@@ -116,6 +141,7 @@ struct World {
 
   // Cold views for measurements, probes and snapshots.
   std::vector<ContactRecord> contact_records(bool include_walls = true) const;
+  PairState pair_state(std::size_t p) const;  // grain pair p (zeros before any contact stage)
   std::size_t count_contacts() const;       // grain-grain pairs with overlap > 0
   std::size_t count_wall_contacts() const;
   double kinetic_energy() const;            // at observer time (see world.cpp)
