@@ -45,10 +45,12 @@ inline bool not_of(bool m) { return !m; }
 inline vmask not_of(vmask m) { return ~m; }
 
 inline bool any_of(bool m) { return m; }
-inline bool any_of(vmask m) {
-  long r = 0;
-  for (int l = 0; l < simd_width; ++l) r |= m[l];
-  return r != 0;
+inline bool any_of(vmask m) {  // the lanes' sign bits in one instruction
+#if defined(__AVX__)
+  return _mm256_movemask_pd((__m256d)m) != 0;
+#else
+  return _mm_movemask_pd((__m128d)m) != 0;
+#endif
 }
 
 // |v|: clears the sign bit, as std::fabs does.

@@ -232,6 +232,8 @@ struct Stepper {
   // the step under every other torque (inputs of stage 5).
   static_assert(sizeof(PairForce) == 4 * sizeof(double) && offsetof(PairForce, fx) == 0,
                 "the gather reads a PairForce as four doubles");
+  static_assert(sizeof(RollGrain) == 4 * sizeof(double) && offsetof(RollGrain, r) == 0,
+                "the rolling pass reads a RollGrain as four doubles");
   static void gather(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
@@ -247,7 +249,6 @@ struct Stepper {
     constexpr bool roll = Model::Rolling::active;
     if constexpr (roll) w.roll.resize(n);
     RollGrain* rg = roll ? w.roll.data() : nullptr;
-    const HotGrain* hot = w.hot.data();
     const double* wfn = w.cw.fn.data();
     const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
     const double dt = w.dt;
@@ -281,7 +282,7 @@ struct Stepper {
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
-      if constexpr (roll) rg[k] = RollGrain{rad[k], hot[k].w, omega[k] + t * inv_i[k] * dt, z, inv_i[k], 0, 0, 0};
+      if constexpr (roll) rg[k] = RollGrain{rad[k], omega[k] + t * inv_i[k] * dt, z, inv_i[k]};
     });
     for (auto& wl : w.walls) { wl.force.setZero(); wl.moment_a = 0.0; wl.n_contacts = 0; }
     const ContactArrays& cw = w.cw;
@@ -321,22 +322,22 @@ struct Stepper {
       // normal force carry none
       auto torque = [=](const ContactParams& prm, auto f, auto d, const auto* A, const auto* B) __attribute__((always_inline)) {
         using T = std::decay_t<decltype(f)>;
-        // A, B: (r, w, spin_pred, contacts) and (inv_i, -, -, -) of i and j
+        // A, B: (r, spin_pred, contacts, inv_i) of i and j; k.spin stays 0: the laws act on
+        // the predicted relative spin
         const T ri = A[0], rj = B[0];
         KinematicsT<T> k{};
         k.delta = d; k.dt = dt;
         k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
-        k.spin = A[1] - B[1];
-        const T share = select(A[3] > B[3], A[3], B[3]);
-        const RollingInputT<T> in{f, A[2] - B[2], (A[4] + B[4]) * share};
+        const T share = select(A[2] > B[2], A[2], B[2]);
+        const RollingInputT<T> in{f, A[1] - B[1], (A[3] + B[3]) * share};
         const T m = Model::Rolling::torque(prm.rolling, k, in);
         return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
       };
       auto one = [=](std::size_t p) __attribute__((always_inline)) {
         const RollGrain& a = rg[pi[p]];
         const RollGrain& b = rg[pj[p]];
-        const double A[5] = {a.r, a.w, a.spin_pred, a.contacts, a.inv_i};
-        const double B[5] = {b.r, b.w, b.spin_pred, b.contacts, b.inv_i};
+        const double A[4] = {a.r, a.spin_pred, a.contacts, a.inv_i};
+        const double B[4] = {b.r, b.spin_pred, b.contacts, b.inv_i};
         troll[p] = torque(table[param[p]], fn[p], dl[p], A, B);
       };
       constexpr std::size_t W = simd_width;
@@ -347,8 +348,8 @@ struct Stepper {
         const double* ra[W]; const double* rb[W];
 #pragma GCC unroll 4
         for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
-        vdouble A[8], B[8];
-        gather4(ra, 0, A); gather4(ra, 4, A + 4); gather4(rb, 0, B); gather4(rb, 4, B + 4);
+        vdouble A[4], B[4];
+        gather4(ra, 0, A); gather4(rb, 0, B);
         store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
       }, np);
       if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
@@ -368,7 +369,6 @@ struct Stepper {
           ContactKinematics kin{};
           const RollGrain& a = rg[k];
           kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = a.r; kin.r_lever = a.r;
-          kin.spin = a.w;
           const RollingInput in{wfn[q], a.spin_pred, a.inv_i * a.contacts};  // the wall does not turn
           wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
           tk += wtroll[q];

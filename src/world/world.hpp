@@ -34,12 +34,13 @@ struct PairForce {
   double fx, fy, ft, fn;
 };
 
-// What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) in one
-// cache line: radius, spin estimate at the integer step, the spin predicted at the end of the
-// step under every other torque, the number of loaded contacts z, and 1/I.
-struct alignas(64) RollGrain {
-  double r, w, spin_pred, contacts;
-  double inv_i, pad0, pad1, pad2;
+// What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) as one
+// record of four doubles (two grains per cache line): radius, the spin predicted at the end of
+// the step under every other torque, the number of loaded contacts z, and 1/I. The rolling
+// laws act on the predicted relative spin only (rolling_params.hpp, stop_limit), so the spin
+// at the integer step is not copied here.
+struct alignas(32) RollGrain {
+  double r, spin_pred, contacts, inv_i;
 };
 
 // What the step keeps of each grain pair, aligned with World::pairs, and nothing more: the
