@@ -87,4 +87,26 @@ inline double parallel_max(std::size_t n, Body&& body, std::size_t work = 0) {
   return m;
 }
 
+// Splits [0, n) into one contiguous range per thread, in thread order, each of n / threads
+// grains rounded down or up, and calls body(begin, end, phase) for phase 0, 1,
+// ..., phases - 1: every thread ends a phase before any thread starts the next. One thread:
+// the phases in order over [0, n).
+template <class Body>
+inline void parallel_phases(std::size_t n, int phases, Body&& body, std::size_t work = 0) {
+  if (parallel_worth(work ? work : n)) {
+#pragma omp parallel
+    {
+      auto b = body;
+      const std::size_t t = std::size_t(omp_get_thread_num()), nt = std::size_t(omp_get_num_threads());
+      const std::size_t a = n * t / nt, e = n * (t + 1) / nt;
+      for (int phase = 0; phase < phases; ++phase) {
+        b(a, e, phase);
+#pragma omp barrier
+      }
+    }
+  } else {
+    for (int phase = 0; phase < phases; ++phase) body(std::size_t(0), n, phase);
+  }
+}
+
 }  // namespace dem2d

@@ -50,8 +50,19 @@ struct PairList {
 struct GrainPairIndex {
   std::vector<std::uint32_t> offset;  // n_grains + 1
   std::vector<std::uint32_t> entry;
+  // The pairs whose first grain is k: [row[k], row[k + 1]) (the list is sorted by i), and
+  // the largest j - i of the list: how far ahead of a pair's first grain its second can be.
+  std::vector<std::uint32_t> row;     // n_grains + 1
+  index_t reach = 0;
 
   void build(const PairList& pl, std::size_t n_grains) {
+    row.assign(n_grains + 1, 0);
+    reach = 0;
+    for (std::size_t p = 0; p < pl.size(); ++p) {
+      ++row[pl.i[p] + 1];
+      reach = std::max(reach, index_t(pl.j[p] - pl.i[p]));
+    }
+    for (std::size_t g = 0; g < n_grains; ++g) row[g + 1] += row[g];
     offset.assign(n_grains + 1, 0);
     for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.i[p] + 1]; ++offset[pl.j[p] + 1]; }
     for (std::size_t g = 0; g < n_grains; ++g) offset[g + 1] += offset[g];

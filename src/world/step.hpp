@@ -235,6 +235,12 @@ struct Stepper {
   static_assert(sizeof(RollGrain) == 4 * sizeof(double) && offsetof(RollGrain, r) == 0,
                 "the rolling pass reads a RollGrain as four doubles");
   static void gather(World& w) {
+    parallel_for(w.n_grains(), grain_sums(w));
+    wall_loads(w);
+  }
+
+  // The body of stage 4 for grain k.
+  static auto grain_sums(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
     const std::uint32_t* off = w.by_grain.offset.data();
@@ -260,7 +266,7 @@ struct Stepper {
         if constexpr (roll) z += wfn[q] > 0.0 ? 1.0 : 0.0;
       }
     };
-    parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
+    return [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
       // ascending pair order, as four scalar sums would give
       // (fx, fy, Ft, -) times (1, 1, r_k, -) if k is i, (-1, -1, r_k, -) if k is j; with
@@ -283,7 +289,11 @@ struct Stepper {
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
       if constexpr (roll) rg[k] = RollGrain{rad[k], omega[k] + t * inv_i[k] * dt, z, inv_i[k]};
-    });
+    };
+  }
+
+  // Stage 4, walls: the loads the grains put on each wall, and the work it does.
+  static void wall_loads(World& w) {
     for (auto& wl : w.walls) { wl.force.setZero(); wl.moment_a = 0.0; wl.n_contacts = 0; }
     const ContactArrays& cw = w.cw;
     for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
@@ -302,89 +312,154 @@ struct Stepper {
   }
 
   // Stage 5: rolling resistance from the spins predicted under every other torque (stage 4).
-  static void rolling(World& w) {
-    if constexpr (Model::Rolling::active) {
-      Grains& g = w.g;
-      const std::size_t n = g.size();
-      const std::size_t np = w.pairs.size();
-      // Each of a grain's z rolling contacts may use only 1/z of the torque that stops its
-      // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
-      // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
-      const RollGrain* rg = w.roll.data();
-      PairArrays& c = w.cg;
-      const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
-      const double* fn = c.fn.data(); const double* dl = c.delta.data();
-      const ContactParams* table = w.pair_params.data();
-      const std::int32_t* param = c.param.data();
-      double* troll = c.troll.data();
-      const double dt = w.dt;
-      // the torque on i of a pair from its two grains' records; pairs without a positive
-      // normal force carry none
-      auto torque = [=](const ContactParams& prm, auto f, auto d, const auto* A, const auto* B) __attribute__((always_inline)) {
-        using T = std::decay_t<decltype(f)>;
-        // A, B: (r, spin_pred, contacts, inv_i) of i and j; k.spin stays 0: the laws act on
-        // the predicted relative spin
-        const T ri = A[0], rj = B[0];
-        KinematicsT<T> k{};
-        k.delta = d; k.dt = dt;
-        k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
-        const T share = select(A[2] > B[2], A[2], B[2]);
-        const RollingInputT<T> in{f, A[1] - B[1], (A[3] + B[3]) * share};
-        const T m = Model::Rolling::torque(prm.rolling, k, in);
-        return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
-      };
-      auto one = [=](std::size_t p) __attribute__((always_inline)) {
-        const RollGrain& a = rg[pi[p]];
-        const RollGrain& b = rg[pj[p]];
-        const double A[4] = {a.r, a.spin_pred, a.contacts, a.inv_i};
-        const double B[4] = {b.r, b.spin_pred, b.contacts, b.inv_i};
-        troll[p] = torque(table[param[p]], fn[p], dl[p], A, B);
-      };
+  // Each of a grain's z rolling contacts may use only 1/z of the torque that stops its
+  // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
+  // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
+  // Two parts: the torque of every pair (pair_torques), then each grain's sum of its pairs'
+  // torques in ascending pair order, then of its walls (add_rolling).
+  //
+  // Stages 4 and 5 run as one sweep along the grains (gather_and_roll): the torque of pair
+  // (i, j) needs the stage-4 record of j, which is at most `reach` = max(j - i) grains
+  // ahead, and grain k's sum needs the pairs whose i is at most `reach` grains behind. So
+  // stage 4 runs `reach` grains ahead of the pair torques, and the sums follow them: what
+  // stage 5 reads was written a few hundred kB earlier, still in cache, instead of once per
+  // stage through memory. Every sum and every torque is the one of the separate stages,
+  // term for term, so the bits do not depend on the sweep or the thread count.
+  static auto pair_torques(World& w) {
+    const RollGrain* rg = w.roll.data();
+    PairArrays& c = w.cg;
+    const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
+    const double* fn = c.fn.data(); const double* dl = c.delta.data();
+    const ContactParams* table = w.pair_params.data();
+    const std::int32_t* param = c.param.data();
+    double* troll = c.troll.data();
+    const double dt = w.dt;
+    const bool one_material = w.n_materials == 1;
+    const ContactParams prm = table[0];
+    // the torque on i of a pair from its two grains' records; pairs without a positive
+    // normal force carry none
+    auto torque = [=](const ContactParams& pr, auto f, auto d, const auto* A, const auto* B) __attribute__((always_inline)) {
+      using T = std::decay_t<decltype(f)>;
+      // A, B: (r, spin_pred, contacts, inv_i) of i and j; k.spin stays 0: the laws act on
+      // the predicted relative spin
+      const T ri = A[0], rj = B[0];
+      KinematicsT<T> k{};
+      k.delta = d; k.dt = dt;
+      k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
+      const T share = select(A[2] > B[2], A[2], B[2]);
+      const RollingInputT<T> in{f, A[1] - B[1], (A[3] + B[3]) * share};
+      const T m = Model::Rolling::torque(pr.rolling, k, in);
+      return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
+    };
+    auto one = [=](std::size_t p) __attribute__((always_inline)) {
+      const RollGrain& a = rg[pi[p]];
+      const RollGrain& b = rg[pj[p]];
+      const double A[4] = {a.r, a.spin_pred, a.contacts, a.inv_i};
+      const double B[4] = {b.r, b.spin_pred, b.contacts, b.inv_i};
+      troll[p] = torque(table[param[p]], fn[p], dl[p], A, B);
+    };
+    // pairs p0 .. p1 - 1: simd_width at a time when they share one material, the rest alone
+    return [=](std::size_t p0, std::size_t p1) __attribute__((always_inline)) {
       constexpr std::size_t W = simd_width;
-      const std::size_t blocks = w.n_materials == 1 ? np / W : 0;
-      const ContactParams prm = table[0];
-      parallel_for(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
-        const std::size_t p = blk * W;
-        const double* ra[W]; const double* rb[W];
+      std::size_t p = p0;
+      if (one_material)
+        for (; p + W <= p1; p += W) {
+          const double* ra[W]; const double* rb[W];
 #pragma GCC unroll 4
-        for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
-        vdouble A[4], B[4];
-        gather4(ra, 0, A); gather4(rb, 0, B);
-        store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
-      }, np);
-      if (blocks > 0) for (std::size_t p = blocks * W; p < np; ++p) one(p);  // the last np % W
-      else parallel_for(np, one);
-      // per grain: its pairs in ascending order, then its walls (ascending wall order)
-      const std::uint32_t* off = w.by_grain.offset.data();
-      const std::uint32_t* ent = w.by_grain.entry.data();
-      const std::uint32_t* woff = w.wall_offset.data();
-      const index_t* wwall = w.wwall.data();
-      const Wall* walls = w.walls.data();
-      const double* wfn = w.cw.fn.data(); const double* wdl = w.cw.delta.data();
-      double* wtroll = w.cw.troll.data();
-      double* gt = g.torque.data();
-      auto add_walls = [=](std::size_t k, double tk) __attribute__((noinline)) {
-        for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
-          if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
-          ContactKinematics kin{};
-          const RollGrain& a = rg[k];
-          kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = a.r; kin.r_lever = a.r;
-          const RollingInput in{wfn[q], a.spin_pred, a.inv_i * a.contacts};  // the wall does not turn
-          wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
-          tk += wtroll[q];
+          for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
+          vdouble A[4], B[4];
+          gather4(ra, 0, A); gather4(rb, 0, B);
+          store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
         }
-        return tk;
-      };
-      parallel_for(n, [=](std::size_t k) __attribute__((always_inline)) {
-        // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
-        // side (which is unpredictable)
-        constexpr double sign[2] = {1.0, -1.0};
-        double t = 0;
-        for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
-        const double tk = gt[k] + t;
-        gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
-      });
+      for (; p < p1; ++p) one(p);
+    };
+  }
+
+  static auto add_rolling(World& w) {
+    const RollGrain* rg = w.roll.data();
+    const double* troll = w.cg.troll.data();
+    const std::uint32_t* off = w.by_grain.offset.data();
+    const std::uint32_t* ent = w.by_grain.entry.data();
+    const std::uint32_t* woff = w.wall_offset.data();
+    const index_t* wwall = w.wwall.data();
+    const Wall* walls = w.walls.data();
+    const double* wfn = w.cw.fn.data(); const double* wdl = w.cw.delta.data();
+    double* wtroll = w.cw.troll.data();
+    double* gt = w.g.torque.data();
+    const double dt = w.dt;
+    auto add_walls = [=](std::size_t k, double tk) __attribute__((noinline)) {
+      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
+        if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
+        ContactKinematics kin{};
+        const RollGrain& a = rg[k];
+        kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = a.r; kin.r_lever = a.r;
+        const RollingInput in{wfn[q], a.spin_pred, a.inv_i * a.contacts};  // the wall does not turn
+        wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
+        tk += wtroll[q];
+      }
+      return tk;
+    };
+    return [=](std::size_t k) __attribute__((always_inline)) {
+      // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
+      // side (which is unpredictable)
+      constexpr double sign[2] = {1.0, -1.0};
+      double t = 0;
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
+      const double tk = gt[k] + t;
+      gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
+    };
+  }
+
+  // Stages 4 and 5 in one sweep (see above). Each thread sweeps its own range of grains
+  // [a, e): (0) stage 4 for its first `reach` grains; (1) the sweep: stage 4 block by block,
+  // the pair torques `reach` grains behind it (the last ones read the next range's first
+  // `reach` records, written in phase 0), the sums behind those; (2) the sums of its first
+  // `reach` grains, whose pairs with the previous range are done once phase 1 is.
+  // A range shorter than `reach` (a small or unsorted scene) runs the stages one after the
+  // other, as does sweep = false (the unit test that compares the two).
+  static bool sweeps(const World& w) {
+    const std::size_t n = w.n_grains();
+    const std::size_t threads = parallel_worth(n) ? std::size_t(omp_get_max_threads()) : 1;
+    return std::size_t(w.by_grain.reach) + 1 <= n / threads;
+  }
+  static void gather_and_roll(World& w, bool sweep = true) {
+    const std::size_t n = w.n_grains();
+    auto sums = grain_sums(w);
+    auto torques = pair_torques(w);
+    auto roll_sums = add_rolling(w);
+    const std::uint32_t* row = w.by_grain.row.data();
+    const std::size_t reach = std::size_t(w.by_grain.reach);
+    if (!sweep || !sweeps(w)) {
+      const std::size_t np = w.pairs.size();
+      parallel_for(n, sums);
+      parallel_for((np + simd_width - 1) / simd_width, [=](std::size_t b) __attribute__((always_inline)) {
+        torques(b * simd_width, std::min(b * simd_width + simd_width, np));
+      }, np);
+      parallel_for(n, roll_sums);
+      wall_loads(w);
+      return;
     }
+    constexpr std::size_t block = 256;
+    parallel_phases(n, 3, [=](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
+      const std::size_t head = std::min(a + reach, e);
+      if (phase == 0) {
+        for (std::size_t k = a; k < head; ++k) sums(k);
+      } else if (phase == 1) {
+        std::size_t g = head, p = a, s = head;
+        while (p < e) {
+          const std::size_t g1 = std::min(g + block, e);
+          for (std::size_t k = g; k < g1; ++k) sums(k);
+          g = g1;
+          const std::size_t p1 = g == e ? e : g - reach;
+          torques(row[p], row[p1]);
+          p = p1;
+          for (; s < p; ++s) roll_sums(s);
+        }
+      } else {
+        for (std::size_t k = a; k < head; ++k) roll_sums(k);
+      }
+    });
+    wall_loads(w);
   }
 
   // Stages 6-7: kick and drift; accelerations are kept for the next estimate (eq. 2.20).
@@ -416,8 +491,8 @@ struct Stepper {
     if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
     contacts(w, f.overlap_too_large);
     w.pairs_evaluated = true;
-    gather(w);
-    rolling(w);
+    if constexpr (Model::Rolling::active) gather_and_roll(w);
+    else gather(w);
     return f;
   }
 

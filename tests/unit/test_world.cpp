@@ -110,6 +110,44 @@ BOOST_AUTO_TEST_CASE(same_input_same_bits_on_one_and_two_threads) {
   check_same_state(a, b);
 }
 
+// Stages 4 and 5 as one sweep along the grains (Stepper::gather_and_roll) and one after the
+// other: the same torque, force and rolling-torque bits, on one and on two threads (the
+// sweep's ranges and phases move with the thread count).
+BOOST_AUTO_TEST_CASE(rolling_sweep_gives_the_bits_of_the_stages_in_turn) {
+  const Scene s = pile_scene(4000, 1.0);
+  World w = run_steps(s, NeighbourKind::cell_grid, 800);
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    with_model(w, [&](auto model) {
+      using S = Stepper<decltype(model)>;
+      if constexpr (decltype(model)::Rolling::active) {
+        World a = w, b = w;
+        for (World* x : {&a, &b}) {
+          int bad = 0;
+          if (needs_rebuild(*x, S::pack(*x))) rebuild_pairs(*x);
+          S::contacts(*x, bad);
+          x->pairs_evaluated = true;
+        }
+        BOOST_REQUIRE(S::sweeps(a));  // the pile is sorted enough for the sweep to run
+        S::gather_and_roll(a, true);
+        S::gather_and_roll(b, false);
+        BOOST_TEST(a.cg.troll.size() == a.pairs.size());
+        std::size_t turning = 0;
+        for (double m : a.cg.troll) turning += m != 0.0;
+        BOOST_TEST(turning > 100u);  // rolling torques are exercised
+        BOOST_TEST(same_bits(a.g.torque, b.g.torque));
+        BOOST_TEST(same_bits(a.g.fx, b.g.fx));
+        BOOST_TEST(same_bits(a.g.fy, b.g.fy));
+        BOOST_TEST(same_bits(a.cg.troll, b.cg.troll));
+      } else {
+        BOOST_FAIL("pile_scene uses the thesis model, with rolling resistance");
+      }
+    });
+  }
+  omp_set_num_threads(saved);
+}
+
 BOOST_AUTO_TEST_CASE(one_grain_scene_builds_no_grid) {
   Scene s = pile_scene(1, 0.01);
   const World w = build_world(s);
