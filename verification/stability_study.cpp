@@ -897,7 +897,7 @@ PileRun run_pile(Scene s, long long steps) {
   PileRun o;
   o.run = run_scene(s, [&](const World& w) {
     for (std::size_t p = 0; p < w.pairs.size(); ++p)
-      if (w.cg.force[p].fn > 0) {
+      if (w.cg.normal_force(p) > 0) {
         ++o.contact_steps;
         o.slip_steps += w.cg.slip[p];
         o.max_ft = std::max(o.max_ft, std::fabs(w.cg.force[p].ft));

@@ -77,7 +77,7 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
     // of a pair is (fx, fy); grain 1 is index 0, so always the first body)
     double fy = 0, ft_gg = 0, fw = 0;
     for (std::size_t p = 0; p < w.pairs.size(); ++p)
-      if (w.pairs.i[p] == 0 && w.cg.force[p].fn > 0) {
+      if (w.pairs.i[p] == 0 && w.cg.normal_force(p) > 0) {
         const PairState ps = w.pair_state(p);
         fy += w.cg.force[p].fy; ft_gg = ps.ft;
         // force on i is -Fn n + Ft s, s = (-ny, nx): vertical parts -Fn ny and Ft nx

@@ -164,13 +164,15 @@ struct Stepper {
       const T zero = splat<T>(0.0);
       const T fn_t = select(touch, r.fn, zero);
       if constexpr (roll) { store(fn + p0, fn_t); store(dl + p0, select(touch, r.delta, zero)); }
+      // PairForce::normal: Fn, or with rolling 1 where Fn > 0 (counted by the gather)
+      const T normal = roll ? select(fn_t > zero, zero + 1.0, zero) : fn_t;
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
 #pragma GCC unroll 4
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
-      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), fn_t, rec);
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), normal, rec);
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
@@ -269,21 +271,12 @@ struct Stepper {
     return [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
       // ascending pair order, as four scalar sums would give
-      // (fx, fy, Ft, -) times (1, 1, r_k, -) if k is i, (-1, -1, r_k, -) if k is j; with
-      // rolling the last field becomes 1 where Fn > 0 (the count z of loaded contacts)
-      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 0.0}, vdouble4{-1.0, -1.0, rad[k], 0.0}};
-      // blends, not a lane insert: a scalar compare of lane 3 became a branch and a
-      // vector shuffle per contact (measured 30 % slower, thesis model at N 18000)
-      using vmask4 = decltype(vdouble4{} < vdouble4{});
-      constexpr vmask4 last{0, 0, 0, -1};
-      constexpr vdouble4 one{1.0, 1.0, 1.0, 1.0}, none{};
+      // (fx, fy, Ft, normal) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j; with
+      // rolling the last field sums to the count z of loaded contacts (PairForce)
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
       vdouble4 sum{};
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-        const vdouble4 f = load4(&pf[ent[e] >> 1].fx);
-        const vdouble4 term = f * side[ent[e] & 1u];
-        if constexpr (roll) sum += last ? (f > none ? one : none) : term;
-        else sum += term;
-      }
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e)
+        sum += load4(&pf[ent[e] >> 1].fx) * side[ent[e] & 1u];
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);

@@ -13,7 +13,7 @@ PairState World::pair_state(std::size_t p) const {
   s.nx = geo.nx; s.ny = geo.ny;  // the normal also where apart, as a probe reports it
   if (!geo.touch) return s;
   s.delta = geo.delta;
-  s.fn = cg.force[p].fn; s.ft = cg.force[p].ft;
+  s.fn = cg.normal_force(p); s.ft = cg.force[p].ft;
   s.torque = cg.troll.empty() ? 0.0 : cg.troll[p];
   s.slipping = cg.slip[p] != 0;
   return s;

@@ -25,13 +25,15 @@ struct alignas(64) HotGrain {
 };
 
 // What the gather reads of a grain pair: the contact force on i (on j it is the opposite),
-// the tangential force Ft and the normal force Fn (zeros where the grains are apart). One
-// record per pair, read by both grains: the gather multiplies it by (1, 1, r_i, -) for i and
-// (-1, -1, r_j, -) for j, which gives exactly the products and sums of a record per side (each
-// grain's torque is its own radius times Ft, eq. 2.14) from half the memory; with rolling
-// resistance it also counts the pair's Fn > 0 for the limiter.
+// the tangential force Ft, and `normal` (zeros where the grains are apart). One record per
+// pair, read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and
+// (-1, -1, r_j, 1) for j, which gives exactly the products and sums of a record per side (each
+// grain's torque is its own radius times Ft, eq. 2.14) from half the memory.
+// `normal` is Fn for models without rolling resistance; with it, 1 where Fn > 0 and 0
+// elsewhere, so that the same sum counts each grain's loaded contacts z for the limiter
+// (Fn is then in PairArrays::fn). PairArrays::normal_force reads Fn for either.
 struct PairForce {
-  double fx, fy, ft, fn;
+  double fx, fy, ft, normal;
 };
 
 // What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) as one
@@ -57,6 +59,7 @@ struct PairArrays {
   // loop it made the compiler reload every captured pointer after it.
   std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // index into World::pair_params
+  double normal_force(std::size_t p) const { return fn.empty() ? force[p].normal : fn[p]; }
   void resize(std::size_t n, bool history, bool rolling) {
     force.assign(n, PairForce{0, 0, 0, 0});
     for (auto* v : {&fn, &delta, &troll}) v->assign(rolling ? n : 0, 0.0);
