@@ -139,22 +139,31 @@ for N in $SIZES; do
 done
 
 # ---- timed runs ----------------------------------------------------------------------------
+# One-thread and one-rank runs are pinned: pair r on vCPU (r - 1) mod nproc, so LAMMPS and dem2d
+# of a pair run on the same vCPU and the pairs take turns (the two vCPUs of the development
+# machine run at different speeds, and an unpinned run lands on either: +-20 % between runs).
+NCPU=$(nproc)
+pin_of() {  # rep -> vCPU
+  echo $(( ($1 - 1) % NCPU ))
+}
 run_lammps() {  # block model N np steps rep
-  local block=$1 model=$2 N=$3 np=$4 steps=$5 rep=$6 tag load
+  local block=$1 model=$2 N=$3 np=$4 steps=$5 rep=$6 tag load cpu="" pin=()
   tag=lammps_${model}_N${N}_np${np}_r${rep}
   load=$(cut -d' ' -f1 /proc/loadavg)
-  ./run_one.sh lammps "$model" "$N" "$np" "$steps" "$rep" >/dev/null
+  if [ "$np" = 1 ]; then cpu=$(pin_of "$rep"); pin=(taskset -c "$cpu"); fi
+  "${pin[@]}" ./run_one.sh lammps "$model" "$N" "$np" "$steps" "$rep" >/dev/null
   $PY record --runs "$RUNS" --code lammps --block "$block" --model "$model" --n "$N" --par "$np" \
-    --steps "$steps" --rep "$rep" --load "$load" --log "logs/bench/$tag.log" --time "logs/bench/$tag.time"
+    --steps "$steps" --rep "$rep" --load "$load" --cpu "$cpu" --log "logs/bench/$tag.log" --time "logs/bench/$tag.time"
 }
 run_dem2d() {  # block model N threads steps rep
-  local block=$1 model=$2 N=$3 t=$4 steps=$5 rep=$6 tag load
+  local block=$1 model=$2 N=$3 t=$4 steps=$5 rep=$6 tag load cpu="" pin=()
   tag=dem2d_${model}_N${N}_t${t}_r${rep}_${block}
   load=$(cut -d' ' -f1 /proc/loadavg)
-  /usr/bin/time -v -o "logs/dem2d/$tag.time" "$DEM2D" bench --from "data/prep_N$N.data" --model "$model" \
+  if [ "$t" = 1 ]; then cpu=$(pin_of "$rep"); pin=(taskset -c "$cpu"); fi
+  "${pin[@]}" /usr/bin/time -v -o "logs/dem2d/$tag.time" "$DEM2D" bench --from "data/prep_N$N.data" --model "$model" \
     --threads "$t" --steps "$steps" --json > "logs/dem2d/$tag.json"
   $PY record --runs "$RUNS" --code dem2d --block "$block" --model "$model" --n "$N" --par "$t" \
-    --steps "$steps" --rep "$rep" --load "$load" --log "logs/dem2d/$tag.json" --time "logs/dem2d/$tag.time"
+    --steps "$steps" --rep "$rep" --load "$load" --cpu "$cpu" --log "logs/dem2d/$tag.json" --time "logs/dem2d/$tag.time"
 }
 for N in $SIZES; do
   read -r WMM WM NFALL STEPS <<<"$(pile_params "$N")"

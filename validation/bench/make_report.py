@@ -104,7 +104,7 @@ def parse_time(path):
 
 def cmd_record(a):
     rec = dict(code=a.code, block=a.block, model=a.model, N=a.n, par=a.par, steps=a.steps, rep=a.rep,
-               load_before=a.load, log=os.path.abspath(a.log))
+               load_before=a.load, cpu=a.cpu, log=os.path.abspath(a.log))
     tm = parse_time(a.time)
     if a.code == "lammps":
         txt = open(a.log).read()
@@ -233,6 +233,12 @@ def cmd_report(a):
           "2 = SSE2), as `dem2d bench --json` printed it" % " / ".join(str(x) for x in widths))
     w("- LAMMPS: %s (Debian package), inputs `lammps/in.bench` + `model_hh.in` / `model_granroll.in` of the peers, "
       "run by the peers' `run_one.sh` (2 ranks: `mpirun --bind-to core -np 2`)" % (meta.get("lammps_version") or "?"))
+    pinned = sorted({r.get("cpu") for r in runs if r.get("cpu")})
+    if pinned:
+        w("- one thread / one rank: pinned with `taskset -c`, pair r (LAMMPS then dem2d) on vCPU (r - 1) mod nproc "
+          "(vCPUs used: %s), so both codes of a pair run on the same vCPU and the pairs take turns on the vCPUs "
+          "(this machine's two vCPUs do not run at the same speed, README); 2 threads and 2 ranks are not pinned "
+          "by the script (LAMMPS: `mpirun --bind-to core`)" % ", ".join(pinned))
     w("- piles: the peers' `gen_init.py N W out 1` + `lmp -in lammps/in.prep` (nfall 90000 / 60000 / 60000, nrelax 10000, "
       "g 5e5, gvisc 0.0025), in `%s/data/` (reused when present)" % meta["work"])
     w("- timed steps: %s%s; %d pairs per configuration" % (
@@ -531,6 +537,7 @@ def main():
     r.add_argument("--steps", type=int, required=True)
     r.add_argument("--rep", type=int, required=True)
     r.add_argument("--load", type=float, default=None)
+    r.add_argument("--cpu", default="", help="vCPU the run was pinned to (taskset), empty if not pinned")
     r.add_argument("--log", required=True)
     r.add_argument("--time", required=True)
     p = sub.add_parser("report")
