@@ -227,6 +227,11 @@ def cmd_report(a):
     w("- dem2d: `%s`, CMAKE_BUILD_TYPE=%s, %s; git %s%s" % (
         meta["dem2d"], meta["build_type"] or "?", meta.get("compiler", ""), meta["git_rev"][:12],
         " + %d uncommitted files" % meta["git_dirty_files"] if meta["git_dirty_files"] else ""))
+    here = os.path.dirname(os.path.abspath(__file__))
+    writer_rev = sh("git -C '%s' rev-parse HEAD" % here)
+    if writer_rev and not writer_rev.startswith(meta["git_rev"]) and not meta["git_rev"].startswith(writer_rev):
+        w("- tables written later from the same runs (`runs.jsonl`, no new timing) by `make_report.py report` at git %s"
+          % writer_rev[:12])
     widths = sorted({r.get("simd_width") for r in runs if r.get("code") == "dem2d" and r.get("simd_width")})
     if widths:
         w("- dem2d pair loop: %s contacts per vector (`simd_width`; 4 = AVX2 build, -march=x86-64-v3, "
@@ -262,8 +267,9 @@ def cmd_report(a):
     # --- single thread table ---
     w("## One thread: dem2d vs LAMMPS one rank\n")
     w("| model (dem2d / LAMMPS) | N | steps | dem2d ns/p-step, median [min–max] | LAMMPS ns/p-step, median [min–max] "
-      "| LAMMPS / dem2d | contacts per particle dem2d / LAMMPS | rebuilds dem2d / LAMMPS |")
-    w("|---|---|---|---|---|---|---|---|")
+      "| LAMMPS / dem2d | each pair's LAMMPS / dem2d (r1 / r2 / ...) | contacts per particle dem2d / LAMMPS "
+      "| rebuilds dem2d / LAMMPS |")
+    w("|---|---|---|---|---|---|---|---|---|")
     ratios = {}
     for dm in ("plain", "thesis"):
         pm = PEER_MODEL[dm]
@@ -276,10 +282,17 @@ def cmd_report(a):
             lc = stat(sel("lammps", pm, N, 1, dm), "contacts_per_particle")["median"]
             drb = "/".join(str(x["rebuilds"]) for x in sel("dem2d", dm, N, 1, dm))
             lrb = "/".join(str(x["rebuilds"]) for x in sel("lammps", pm, N, 1, dm))
-            w("| %s / %s (%s) | %d | %d | %s [%s–%s] | %s [%s–%s] | **%s** | %s / %s | %s / %s |" % (
+            # a pair: LAMMPS then dem2d, back to back (on the same vCPU when pinned)
+            by_rep = {x["rep"]: x["cost_ns"] for x in sel("dem2d", dm, N, 1, dm)}
+            pair = [x["cost_ns"] / by_rep[x["rep"]] for x in sorted(sel("lammps", pm, N, 1, dm), key=lambda x: x["rep"])
+                    if by_rep.get(x["rep"])]
+            w("| %s / %s (%s) | %d | %d | %s [%s–%s] | %s [%s–%s] | **%s** | %s | %s / %s | %s / %s |" % (
                 dm, pm, LAMMPS_NAME[pm], N, sel_steps(runs, N), fmt(d["median"]), fmt(d["min"]), fmt(d["max"]),
-                fmt(l["median"]), fmt(l["min"]), fmt(l["max"]), fmt(r), fmt(dc), fmt(lc), drb, lrb))
-    w("\ndem2d's contacts per particle counts grain-grain contacts (2 C / N); LAMMPS' is `compute contact/atom` "
+                fmt(l["median"]), fmt(l["min"]), fmt(l["max"]), fmt(r), " / ".join(fmt(x) for x in pair) or "—",
+                fmt(dc), fmt(lc), drb, lrb))
+    w("\nLAMMPS / dem2d is the ratio of the two medians (what the targets use); each pair's ratio shows how far "
+      "the machine's speed moved from pair to pair.\n")
+    w("dem2d's contacts per particle counts grain-grain contacts (2 C / N); LAMMPS' is `compute contact/atom` "
       "averaged (c_zmean) at the last step. Both read the same pile, so these should agree closely.\n")
 
     # --- threads table ---
