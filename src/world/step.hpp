@@ -7,7 +7,9 @@
 //                  once in the lanes of vdouble, each lane with the lone pair's bits (core/simd.hpp)
 //   4 gather       each grain sums its pairs in ascending pair order (deterministic), reading
 //                  one PairForce record per pair
-//   5 rolling      only if the model has rolling resistance: predicted spins, then torques
+//   5 rolling      only if the model has rolling resistance: predicted spins, then torques;
+//                  stages 4 and 5 then run as one sweep along the grains (gather_and_roll),
+//                  term for term the sums of the stages in turn
 //   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
 //   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
 //   8 walls        prescribed and servo motions to t_{k+1}
