@@ -145,7 +145,7 @@ inline double load(const double* p, double) { return *p; }
 inline vdouble load(const double* p, vdouble) { return load(p); }
 inline void store_flags(std::int32_t* p, bool m) { *p = m; }
 
-// A mask's lanes as 32-bit 1 / 0 (the int32 flags of ContactArrays::slip).
+// A mask's lanes as 32-bit 1 / 0 (the int32 flags of PairArrays::slip).
 typedef int vint32 __attribute__((vector_size(4 * simd_width)));
 inline void store_flags(std::int32_t* p, vmask m) {
   const vint32 v = -__builtin_convertvector(m, vint32);

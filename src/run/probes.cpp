@@ -86,16 +86,9 @@ void probe_row(const Probe& p, const World& w, double energy0, std::vector<doubl
       const long q = pair ? find_pair(w, p.spec.grains[0], p.spec.grains[1]) : find_wall_pair(w, p.spec.grains[0], p.wall);
       if (q < 0) { row.insert(row.end(), {0, 0, 0, 0, 0, 0, 0, 0, 0}); break; }
       const auto u = std::size_t(q);
-      PairState s;
-      double ds = 0.0;
-      if (pair) {
-        s = w.pair_state(u);
-        ds = w.cg.ds.empty() ? 0.0 : w.cg.ds[u];
-      } else {
-        const ContactArrays& c = w.cw;
-        s = PairState{c.delta[u], c.nx[u], c.ny[u], c.fn[u], c.ft[u], c.troll.empty() ? 0.0 : c.troll[u], c.slip[u] != 0};
-        ds = c.ds.empty() ? 0.0 : c.ds[u];
-      }
+      const PairState s = pair ? w.pair_state(u) : w.wall_state(u);
+      const std::vector<double>& hist = pair ? w.cg.ds : w.cw.ds;
+      const double ds = hist.empty() ? 0.0 : hist[u];
       // report forces on the lower-index grain as named first
       const double sgn = (pair && p.spec.grains[0] > p.spec.grains[1]) ? -1.0 : 1.0;
       row.insert(row.end(), {s.fn, sgn * s.ft, double(s.slipping), s.delta, ds, sgn * s.nx, sgn * s.ny,

@@ -138,7 +138,7 @@ struct Stepper {
     const ContactParams* table = w.pair_params.data();
     PairArrays& c = w.cg;
     // raw pointers: stores through them cannot alias the pointers themselves (no byte
-    // stores here, see ContactArrays::slip), so nothing is reloaded per pair
+    // stores here, see PairArrays::slip), so nothing is reloaded per pair
     constexpr bool roll = Model::Rolling::active;
     double* fn = roll ? c.fn.data() : nullptr; double* dl = roll ? c.delta.data() : nullptr;
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
@@ -479,14 +479,15 @@ struct Stepper {
     bad |= flag;
   }
 
-  // Forces at the current positions (stages 1-5), without advancing time.
-  static StepFlags forces(World& w) {
+  // Forces at the current positions (stages 1-5), without advancing time. sweep = false runs
+  // stages 4 and 5 of a rolling model in turn (gather_and_roll; the unit test compares them).
+  static StepFlags forces(World& w, bool sweep = true) {
     StepFlags f;
     // the packed grains do not depend on the pair lists: a rebuild needs no second pack
     if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
     contacts(w, f.overlap_too_large);
     w.pairs_evaluated = true;
-    if constexpr (Model::Rolling::active) gather_and_roll(w);
+    if constexpr (Model::Rolling::active) gather_and_roll(w, sweep);
     else gather(w);
     return f;
   }

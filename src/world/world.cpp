@@ -19,6 +19,11 @@ PairState World::pair_state(std::size_t p) const {
   return s;
 }
 
+PairState World::wall_state(std::size_t q) const {
+  return PairState{cw.delta[q], cw.nx[q], cw.ny[q], cw.fn[q], cw.ft[q], cw.troll.empty() ? 0.0 : cw.troll[q],
+                   cw.slip[q] != 0};
+}
+
 std::vector<ContactRecord> World::contact_records(bool include_walls) const {
   std::vector<ContactRecord> out;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -38,15 +43,16 @@ std::vector<ContactRecord> World::contact_records(bool include_walls) const {
   }
   if (include_walls)
     for (std::size_t p = 0; p < wgrain.size(); ++p) {
-      if (cw.delta[p] <= 0.0) continue;
+      const PairState s = wall_state(p);
+      if (s.delta <= 0.0) continue;
       ContactRecord c;
       c.i = wgrain[p]; c.j = -wwall[p] - 1;
-      c.normal = Vec2(cw.nx[p], cw.ny[p]);
+      c.normal = Vec2(s.nx, s.ny);
       c.point = Vec2(wpx[p], wpy[p]);
       c.branch = c.point - Vec2(g.x[c.i], g.y[c.i]);
-      c.delta = cw.delta[p]; c.fn = cw.fn[p]; c.ft = cw.ft[p];
-      c.torque = cw.troll.empty() ? 0.0 : cw.troll[p];
-      c.slipping = cw.slip[p];
+      c.delta = s.delta; c.fn = s.fn; c.ft = s.ft;
+      c.torque = s.torque;
+      c.slipping = s.slipping;
       out.push_back(c);
     }
   return out;

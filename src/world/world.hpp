@@ -146,6 +146,7 @@ struct World {
   // Cold views for measurements, probes and snapshots.
   std::vector<ContactRecord> contact_records(bool include_walls = true) const;
   PairState pair_state(std::size_t p) const;  // grain pair p (zeros before any contact stage)
+  PairState wall_state(std::size_t q) const;  // grain-wall pair q
   std::size_t count_contacts() const;       // grain-grain pairs with overlap > 0
   std::size_t count_wall_contacts() const;
   double kinetic_energy() const;            // at observer time (see world.cpp)

@@ -123,15 +123,9 @@ BOOST_AUTO_TEST_CASE(rolling_sweep_gives_the_bits_of_the_stages_in_turn) {
       using S = Stepper<decltype(model)>;
       if constexpr (decltype(model)::Rolling::active) {
         World a = w, b = w;
-        for (World* x : {&a, &b}) {
-          int bad = 0;
-          if (needs_rebuild(*x, S::pack(*x))) rebuild_pairs(*x);
-          S::contacts(*x, bad);
-          x->pairs_evaluated = true;
-        }
+        S::forces(a, true);
+        S::forces(b, false);
         BOOST_REQUIRE(S::sweeps(a));  // the pile is sorted enough for the sweep to run
-        S::gather_and_roll(a, true);
-        S::gather_and_roll(b, false);
         BOOST_TEST(a.cg.troll.size() == a.pairs.size());
         std::size_t turning = 0;
         for (double m : a.cg.troll) turning += m != 0.0;
