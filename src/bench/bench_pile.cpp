@@ -1,5 +1,6 @@
 #include "bench/bench_pile.hpp"
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <random>
@@ -59,6 +60,27 @@ PileConfig make_rows(int n, unsigned long seed) {
   return c;
 }
 
+void order_along_grid(PileConfig& c, double cell) {
+  const std::size_t n = c.x.size();
+  if (n == 0) return;
+  const auto [xlo, xhi] = std::minmax_element(c.x.begin(), c.x.end());
+  const auto [ylo, yhi] = std::minmax_element(c.y.begin(), c.y.end());
+  // strips across the shorter side: columns of a wide pile, rows of a tall one
+  const bool columns = *xhi - *xlo >= *yhi - *ylo;
+  const std::vector<double>& across = columns ? c.x : c.y;
+  const std::vector<double>& along = columns ? c.y : c.x;
+  const double lo = columns ? *xlo : *ylo;
+  std::vector<std::size_t> order(n);
+  std::vector<long> strip(n);
+  for (std::size_t k = 0; k < n; ++k) { order[k] = k; strip[k] = long(std::floor((across[k] - lo) / cell)); }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return strip[a] != strip[b] ? strip[a] < strip[b] : along[a] < along[b];
+  });
+  PileConfig s = c;
+  for (std::size_t k = 0; k < n; ++k) { s.x[k] = c.x[order[k]]; s.y[k] = c.y[order[k]]; s.d[k] = c.d[order[k]]; }
+  c = std::move(s);
+}
+
 Scene pile_scene(const PileConfig& c, BenchModel model, bool sphere) {
   Scene s;
   s.source_file = "(bench pile)";
@@ -80,7 +102,7 @@ Scene pile_scene(const PileConfig& c, BenchModel model, bool sphere) {
   s.rolling = model == BenchModel::plain ? RollingLawKind::none : RollingLawKind::shifted_normal;
   s.gravity = Vec2(0, -5e5);
   s.neighbour = NeighbourKind::cell_grid;
-  s.skin = 1e-4;
+  s.skin = pile_skin;
   for (std::size_t k = 0; k < c.x.size(); ++k) {
     GrainSpec gs;
     gs.x = c.x[k]; gs.y = c.y[k]; gs.r = 0.5 * c.d[k];

@@ -7,6 +7,7 @@
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fmt/format.h>
@@ -43,6 +44,8 @@ struct BenchArgs {
   std::string mass = "auto";
   bool json = false;
   int resort_every = 0;
+  bool staged = false;
+  std::string order = "grid";
 };
 }  // namespace
 
@@ -58,10 +61,19 @@ void add_bench(CLI::App& app) {
   sub->add_option("--from", a->from, "LAMMPS data file of the peer's prepared pile (id type diameter density x y z)");
   sub->add_option("--mass", a->mass, "sphere (the peer's masses, benchmark only) | disk; auto: sphere with --from")
       ->check(CLI::IsMember({"auto", "sphere", "disk"}));
+  sub->add_flag("--staged", a->staged, "time the staged step (step(): a run that looks at every step) instead of "
+                                       "the one-sweep step (advance(): a step nobody looks at)");
+  sub->add_option("--order", a->order, "grid (default: the grains renumbered strip by strip along the grid, the same pile) | "
+                                      "file (as numbered in the file or made)")->check(CLI::IsMember({"grid", "file"}));
   sub->add_flag("--json", a->json, "print one JSON object");
   sub->callback([a]() {
     omp_set_num_threads(a->threads);
-    const bench::PileConfig cfg = a->from.empty() ? bench::make_rows(a->n, 1) : bench::read_lammps_data(a->from);
+    bench::PileConfig cfg = a->from.empty() ? bench::make_rows(a->n, 1) : bench::read_lammps_data(a->from);
+    if (a->order == "grid") {  // strips one grid cell wide: d_max + the skin of pile_scene
+      double dmax = 0;
+      for (double d : cfg.d) dmax = std::max(dmax, d);
+      bench::order_along_grid(cfg, dmax + bench::pile_skin);
+    }
     const auto model = a->model == "plain" ? bench::BenchModel::plain : bench::BenchModel::thesis;
     const bool sphere = a->mass == "sphere" || (a->mass == "auto" && !a->from.empty());
     Scene s = bench::pile_scene(cfg, model, sphere);
@@ -70,17 +82,20 @@ void add_bench(CLI::App& app) {
     const long long settle = a->settle > 0 ? a->settle : (a->from.empty() ? 20000 : 0);
     double wall = 0;
     long long rebuilds0 = 0;
+    bool fused = false;
     with_model(w, [&](auto m) {
       using S = Stepper<decltype(m)>;
       auto none = [](const World&) {};
-      for (long long k = 0; k < settle; ++k) S::step(w, none);
+      auto one = [&]() { if (a->staged) S::step(w, none); else S::advance(w); };
+      for (long long k = 0; k < settle; ++k) one();
       rebuilds0 = w.rebuilds;
       // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed steps are
       // counted (instruction counts do not depend on the load of the machine); outside
       // valgrind these are a few no-op instructions.
       CALLGRIND_START_INSTRUMENTATION;
       const auto t0 = std::chrono::steady_clock::now();
-      for (long long k = 0; k < a->steps; ++k) S::step(w, none);
+      for (long long k = 0; k < a->steps; ++k) one();
+      fused = !a->staged && S::fuses(w);
       wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       CALLGRIND_STOP_INSTRUMENTATION;
     });
@@ -93,14 +108,16 @@ void add_bench(CLI::App& app) {
     if (a->json)
       fmt::print("{{\"ns_per_particle_step\": {:.4f}, \"contacts_per_particle\": {:.4f}, \"rebuilds\": {}, "
                  "\"threads\": {}, \"peak_rss_mb\": {:.1f}, \"n\": {}, \"steps\": {}, \"model\": \"{}\", "
-                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\", \"simd_width\": {}}}\n",
+                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\", \"simd_width\": {}, "
+                 "\"schedule\": \"{}\", \"reach\": {}, \"order\": \"{}\"}}\n",
                  ns, cpp, w.rebuilds - rebuilds0, a->threads, rss_mb, w.n_grains(), a->steps, a->model,
-                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w), simd_width);
+                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w), simd_width,
+                 fused ? "one sweep" : "staged", w.by_grain.reach, a->order);
     else
       fmt::print("{} grains, {} steps, model {}, {} thread(s): {:.2f} ns per particle-step; {:.3f} contacts and "
-                 "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain)\n",
+                 "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain); {} step\n",
                  w.n_grains(), a->steps, a->model, a->threads, ns, cpp, double(w.pairs.size()) / n,
-                 w.rebuilds - rebuilds0, rss_mb, rss_mb * 1048576.0 / n);
+                 w.rebuilds - rebuilds0, rss_mb, rss_mb * 1048576.0 / n, fused ? "one-sweep" : "staged");
   });
 }
 
