@@ -44,7 +44,6 @@ struct BenchArgs {
   std::string mass = "auto";
   bool json = false;
   int resort_every = 0;
-  bool staged = false;
   std::string order = "grid";
 };
 }  // namespace
@@ -61,8 +60,6 @@ void add_bench(CLI::App& app) {
   sub->add_option("--from", a->from, "LAMMPS data file of the peer's prepared pile (id type diameter density x y z)");
   sub->add_option("--mass", a->mass, "sphere (the peer's masses, benchmark only) | disk; auto: sphere with --from")
       ->check(CLI::IsMember({"auto", "sphere", "disk"}));
-  sub->add_flag("--staged", a->staged, "time the staged step (step(): a run that looks at every step) instead of "
-                                       "the one-sweep step (advance(): a step nobody looks at)");
   sub->add_option("--order", a->order, "grid (default: the grains renumbered strip by strip along the grid, the same pile) | "
                                       "file (as numbered in the file or made)")->check(CLI::IsMember({"grid", "file"}));
   sub->add_flag("--json", a->json, "print one JSON object");
@@ -82,20 +79,17 @@ void add_bench(CLI::App& app) {
     const long long settle = a->settle > 0 ? a->settle : (a->from.empty() ? 20000 : 0);
     double wall = 0;
     long long rebuilds0 = 0;
-    bool fused = false;
     with_model(w, [&](auto m) {
       using S = Stepper<decltype(m)>;
       auto none = [](const World&) {};
-      auto one = [&]() { if (a->staged) S::step(w, none); else S::advance(w); };
-      for (long long k = 0; k < settle; ++k) one();
+      for (long long k = 0; k < settle; ++k) S::step(w, none);
       rebuilds0 = w.rebuilds;
       // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed steps are
       // counted (instruction counts do not depend on the load of the machine); outside
       // valgrind these are a few no-op instructions.
       CALLGRIND_START_INSTRUMENTATION;
       const auto t0 = std::chrono::steady_clock::now();
-      for (long long k = 0; k < a->steps; ++k) one();
-      fused = !a->staged && S::fuses(w);
+      for (long long k = 0; k < a->steps; ++k) S::step(w, none);
       wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       CALLGRIND_STOP_INSTRUMENTATION;
     });
@@ -109,15 +103,16 @@ void add_bench(CLI::App& app) {
       fmt::print("{{\"ns_per_particle_step\": {:.4f}, \"contacts_per_particle\": {:.4f}, \"rebuilds\": {}, "
                  "\"threads\": {}, \"peak_rss_mb\": {:.1f}, \"n\": {}, \"steps\": {}, \"model\": \"{}\", "
                  "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\", \"simd_width\": {}, "
-                 "\"schedule\": \"{}\", \"reach\": {}, \"order\": \"{}\"}}\n",
+                 "\"reach\": {}, \"order\": \"{}\"}}\n",
                  ns, cpp, w.rebuilds - rebuilds0, a->threads, rss_mb, w.n_grains(), a->steps, a->model,
                  w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w), simd_width,
-                 fused ? "one sweep" : "staged", w.by_grain.reach, a->order);
+                 w.by_grain.reach, a->order);
     else
       fmt::print("{} grains, {} steps, model {}, {} thread(s): {:.2f} ns per particle-step; {:.3f} contacts and "
-                 "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain); {} step\n",
+                 "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain); "
+                 "grains numbered by {} (reach {})\n",
                  w.n_grains(), a->steps, a->model, a->threads, ns, cpp, double(w.pairs.size()) / n,
-                 w.rebuilds - rebuilds0, rss_mb, rss_mb * 1048576.0 / n, fused ? "one-sweep" : "staged");
+                 w.rebuilds - rebuilds0, rss_mb, rss_mb * 1048576.0 / n, a->order, w.by_grain.reach);
   });
 }
 

@@ -2,10 +2,11 @@
 // still enters the OpenMP runtime (about a microsecond per loop), which a scene of one or
 // two grains would pay several times a step; here a short loop is a plain loop.
 // Each index writes only its own slots, so the result does not depend on the thread count.
-// Inside the parallel region each thread calls its own copy of the body: the shared body is
-// reached through a pointer, and as far as the compiler knows any store in the loop may
-// change it, so it reloaded every captured pointer each iteration; a local copy whose
-// address never escapes keeps them in registers.
+// Each thread calls its own copy of the body, and so does the loop on one thread: the caller's
+// body is reached through a reference, and as far as the compiler knows a store in the loop
+// may change it (a double stored through a pointer may be one of its captured doubles), so
+// it reloaded the captured values each iteration; a local copy whose address never escapes
+// keeps them in registers (instructions of the one-thread step: see below).
 #pragma once
 #include <cstddef>
 #include <omp.h>
@@ -28,7 +29,8 @@ inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
       for (std::size_t k = 0; k < n; ++k) b(k);
     }
   } else {
-    for (std::size_t k = 0; k < n; ++k) body(k);
+    auto b = body;
+    for (std::size_t k = 0; k < n; ++k) b(k);
   }
 }
 
@@ -44,7 +46,8 @@ inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
       for (std::size_t k = 0; k < n; ++k) flag |= b(k);
     }
   } else {
-    for (std::size_t k = 0; k < n; ++k) flag |= body(k);
+    auto b = body;
+    for (std::size_t k = 0; k < n; ++k) flag |= b(k);
   }
   return flag;
 }
@@ -64,8 +67,9 @@ inline int parallel_any_simd(std::size_t n, Body&& body, std::size_t work = 0) {
       for (std::size_t k = 0; k < n; ++k) flag |= b(k);
     }
   } else {
+    auto b = body;
 #pragma omp simd reduction(| : flag)
-    for (std::size_t k = 0; k < n; ++k) flag |= body(k);
+    for (std::size_t k = 0; k < n; ++k) flag |= b(k);
   }
   return flag;
 }
@@ -82,7 +86,8 @@ inline double parallel_max(std::size_t n, Body&& body, std::size_t work = 0) {
       for (std::size_t k = 0; k < n; ++k) { const double v = b(k); m = v > m ? v : m; }
     }
   } else {
-    for (std::size_t k = 0; k < n; ++k) { const double v = body(k); m = v > m ? v : m; }
+    auto b = body;
+    for (std::size_t k = 0; k < n; ++k) { const double v = b(k); m = v > m ? v : m; }
   }
   return m;
 }
@@ -105,7 +110,8 @@ inline void parallel_phases(std::size_t n, int phases, Body&& body, std::size_t 
       }
     }
   } else {
-    for (int phase = 0; phase < phases; ++phase) body(std::size_t(0), n, phase);
+    auto b = body;
+    for (int phase = 0; phase < phases; ++phase) b(std::size_t(0), n, phase);
   }
 }
 

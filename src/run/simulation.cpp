@@ -183,7 +183,6 @@ void Simulation::load_checkpoint(h5::File& f) {
   g.rot_accum = f.read_doubles(c + "/rot_accum");
   w.ax = f.read_doubles(c + "/ax"); w.ay = f.read_doubles(c + "/ay"); w.alpha = f.read_doubles(c + "/alpha");
   w.x_ref = f.read_doubles(c + "/x_ref"); w.y_ref = f.read_doubles(c + "/y_ref");
-  w.moved2_step = -1;  // the next step measures the displacement itself (Stepper::advance)
   w.body_ax = f.read_doubles(c + "/body_ax"); w.body_ay = f.read_doubles(c + "/body_ay");
   auto pi = f.read_ints(c + "/pair_i"), pj = f.read_ints(c + "/pair_j");
   w.pairs.clear();
@@ -373,14 +372,6 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
     }
     if (hook) hook(ww);
   };
-  // Whether the observer has something to do at this step. If not, the step runs as one sweep
-  // (Stepper::advance, the same bits), which leaves no moment between forces and kick.
-  auto looks = [&]() {
-    if (hook || !energy0_set_) return true;
-    for (const auto& p : probes_)
-      if (w.step >= p.next_step) return true;
-    return out_ && ((snap_every && w.step >= next_snapshot_step_) || snapshots_ == 0);
-  };
   for (; stage_ < int(scene_.stages.size()); ++stage_) {
     const StageSpec& st = scene_.stages[std::size_t(stage_)];
     if (!stage_started_) {
@@ -390,7 +381,7 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
       if (!opt_.quiet) fmt::print(stderr, "stage {} '{}' at t = {:.6g} s\n", stage_ + 1, st.name, w.t);
     }
     while (!stage_done(st)) {
-      const StepFlags fl = looks() ? S::step(w, observer) : S::advance(w);
+      const StepFlags fl = S::step(w, observer);
       if (fl.overlap_too_large || fl.not_finite) fail_unstable(fl.overlap_too_large, fl.not_finite);
       if (next_checkpoint_step_ > 0 && w.step % next_checkpoint_step_ == 0) write_checkpoint();
       if (stop_requested() || w.step == opt_.stop_at_step) {

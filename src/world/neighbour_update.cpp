@@ -88,7 +88,6 @@ void rebuild_pairs(World& w) {
     carry_history(old_wkeys, old_wds, keys, w.cw.ds);
   }
   w.x_ref = w.g.x; w.y_ref = w.g.y;
-  w.moved2 = 0.0;  // the positions are the new reference
   w.wall_a_ref.resize(w.walls.size()); w.wall_b_ref.resize(w.walls.size());
   for (std::size_t q = 0; q < w.walls.size(); ++q) { w.wall_a_ref[q] = w.walls[q].a; w.wall_b_ref[q] = w.walls[q].b; }
   ++w.rebuilds;

@@ -13,9 +13,7 @@
 //   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
 //   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
 //   8 walls        prescribed and servo motions to t_{k+1}
-// The observer is called after stage 5, when positions, forces and v_k belong to time t_k
-// (step()). A step nobody looks at runs stages 1-7 as one sweep along the grains instead
-// (advance(): same operations, same bits, less memory traffic on large scenes).
+// The observer is called after stage 5, when positions, forces and v_k belong to time t_k.
 #pragma once
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
@@ -83,19 +81,8 @@ struct Stepper {
   // velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2 (eq. 2.20) of every grain; returns the
   // largest squared displacement since the last rebuild.
   static double pack(World& w) {
-    auto run = pack_range(w);
-    const std::size_t n = w.n_grains();
-    constexpr std::size_t W = simd_width;
-    const std::size_t blocks = (n + W - 1) / W;
-    return parallel_max(blocks, [=](std::size_t b) __attribute__((always_inline)) {
-      return run(b * W, std::min(b * W + W, n));
-    }, n);
-  }
-
-  // Stage 1 for grains [k0, k1): simd_width grains at a time, the rest one by one; returns
-  // their largest squared displacement since the last rebuild.
-  static auto pack_range(World& w) {
     const Grains& g = w.g;
+    const std::size_t n = g.size();
     const double h = 0.5 * w.dt;
     HotGrain* hot = w.hot.data();
     const double *x = g.x.data(), *y = g.y.data(), *r = g.r.data();
@@ -121,14 +108,16 @@ struct Stepper {
       const T dx = X - load(xr + k, T{}), dy = Y - load(yr + k, T{});
       return max_lane(dx * dx + dy * dy);
     };
-    return [=](std::size_t k0, std::size_t k1) __attribute__((always_inline)) {
-      constexpr std::size_t W = simd_width;
-      double m = 0.0;
-      std::size_t k = k0;
-      for (; k + W <= k1; k += W) { const double d2 = pack_at(vdouble{}, k); m = d2 > m ? d2 : m; }
-      for (; k < k1; ++k) { const double d2 = pack_at(0.0, k); m = d2 > m ? d2 : m; }
-      return m;
-    };
+    constexpr std::size_t W = simd_width;
+    const std::size_t blocks = n / W;
+    double m = parallel_max(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
+      return pack_at(vdouble{}, blk * W);
+    }, n);
+    for (std::size_t k = blocks * W; k < n; ++k) {  // the last n % W grains
+      const double d2 = pack_at(0.0, k);
+      m = d2 > m ? d2 : m;
+    }
+    return m;
   }
 
   // Stage 3 for grain pairs and grain-wall pairs.
@@ -142,18 +131,7 @@ struct Stepper {
 
   template <bool OneMaterial>
   static void grain_pairs(World& w, int& bad) {
-    auto run = pair_contacts<OneMaterial>(w);
     const std::size_t np = w.pairs.size();
-    constexpr std::size_t W = simd_width;
-    const std::size_t blocks = (np + W - 1) / W;
-    bad |= parallel_any(blocks, [=](std::size_t b) __attribute__((always_inline)) {
-      return run(b * W, std::min(b * W + W, np));
-    }, np);
-  }
-
-  // Stage 3 for grain pairs [p0, p1). Returns 1 if an overlap exceeds the limit.
-  template <bool OneMaterial>
-  static auto pair_contacts(World& w) {
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
     const HotGrain* hot = w.hot.data();
@@ -200,60 +178,56 @@ struct Stepper {
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
-    const ContactParams prm = OneMaterial ? table[0] : ContactParams{};
-    return [=](std::size_t p0, std::size_t p1) __attribute__((always_inline)) {
-      constexpr std::size_t W = simd_width;
-      int flag = 0;
-      std::size_t p = p0;
-      if constexpr (OneMaterial)
-        for (; p + W <= p1; p += W) flag |= pairs_at(vdouble{}, p, prm);
-      for (; p < p1; ++p) flag |= pairs_at(0.0, p, table[OneMaterial ? 0 : param[p]]);
-      return flag;
+    auto one = [=](std::size_t p) __attribute__((always_inline)) {
+      return pairs_at(0.0, p, table[OneMaterial ? 0 : param[p]]);
     };
+    if constexpr (!OneMaterial) {
+      bad |= parallel_any(np, one);
+      return;
+    }
+    constexpr std::size_t W = simd_width;
+    const ContactParams prm = table[0];
+    auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
+      return pairs_at(vdouble{}, blk * W, prm);
+    };
+    const std::size_t blocks = np / W;
+    int flag = parallel_any(blocks, lanes, np);
+    for (std::size_t p = blocks * W; p < np; ++p) flag |= one(p);  // the last np % W pairs
+    bad |= flag;
   }
 
   // grain-wall: few, serial
   static void wall_pairs(World& w, int& bad) {
-    auto one = wall_contact(w);
-    int wflag = 0;
-    for (std::size_t q = 0; q < w.wgrain.size(); ++q) wflag |= one(q);
-    bad |= wflag;
-  }
-
-  // Stage 3 for grain-wall candidate q. Returns 1 if the overlap exceeds the limit.
-  static auto wall_contact(World& w) {
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const HotGrain* hot = w.hot.data();
-    const index_t* wgrain = w.wgrain.data(); const index_t* wwall = w.wwall.data();
-    const Wall* walls = w.walls.data();
-    double* wpx = w.wpx.data(); double* wpy = w.wpy.data();
-    ContactArrays* cw = &w.cw;
-    return [=](std::size_t p) {
-      int wflag = 0;
-      const HotGrain& a = hot[wgrain[p]];
-      const Wall& wl = walls[wwall[p]];
+    ContactArrays& cw = w.cw;
+    int wflag = 0;
+    for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
+      const index_t i = w.wgrain[p];
+      const HotGrain& a = hot[i];
+      const Wall& wl = w.walls[w.wwall[p]];
       const Vec2 q = closest_on_segment(wl.a, wl.b, Vec2(a.x, a.y));
       const Vec2 vq = wl.velocity_at(q);
-      wpx[p] = q.x(); wpy[p] = q.y();
+      w.wpx[p] = q.x(); w.wpy[p] = q.y();
       detail::PairResultT<double> r;
       typename Model::template HistoryT<double> h{};
-      if constexpr (Model::has_history) h.ds = cw->ds[p];
+      if constexpr (Model::has_history) h.ds = cw.ds[p];
       // the wall as a body of radius 0 at the closest point q
       const bool touch = detail::pair_kernel<Model, true>(wl.params, a.x, a.y, q.x(), q.y(), a.r, 0.0, a.vx,
                                                           a.vy, a.w, vq.x(), vq.y(), 0.0, dt, h, lim, wflag, r);
-      if constexpr (Model::has_history) cw->ds[p] = h.ds;
+      if constexpr (Model::has_history) cw.ds[p] = h.ds;
       if (!touch) {
-        cw->fn[p] = cw->ft[p] = cw->fx[p] = cw->fy[p] = cw->ti[p] = cw->delta[p] = 0.0;
-        cw->slip[p] = 0;
-        return wflag;
+        cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.delta[p] = 0.0;
+        cw.slip[p] = 0;
+        continue;
       }
-      cw->fn[p] = r.fn; cw->ft[p] = r.ft; cw->delta[p] = r.delta; cw->nx[p] = r.nx; cw->ny[p] = r.ny;
-      cw->slip[p] = r.slip;
-      cw->fx[p] = -r.fn * r.nx - r.ft * r.ny;
-      cw->fy[p] = -r.fn * r.ny + r.ft * r.nx;
-      cw->ti[p] = a.r * r.ft;
-      return wflag;
-    };
+      cw.fn[p] = r.fn; cw.ft[p] = r.ft; cw.delta[p] = r.delta; cw.nx[p] = r.nx; cw.ny[p] = r.ny;
+      cw.slip[p] = r.slip;
+      cw.fx[p] = -r.fn * r.nx - r.ft * r.ny;
+      cw.fy[p] = -r.fn * r.ny + r.ft * r.nx;
+      cw.ti[p] = a.r * r.ft;
+    }
+    bad |= wflag;
   }
 
   // Stage 4: forces and torques per grain (its pairs in ascending pair order, then its body
@@ -484,173 +458,25 @@ struct Stepper {
   }
 
   // Stages 6-7: kick and drift; accelerations are kept for the next estimate (eq. 2.20).
-  // Also records the next step's skin check (World::moved2).
   static void integrate(World& w, int& bad) {
-    auto run = integrate_range(w);
-    SweepTally* tally = tallies(w);
-    parallel_phases(w.n_grains(), 1, [=](std::size_t a, std::size_t e, int) __attribute__((always_inline)) {
-      SweepTally& t = tally[omp_get_thread_num()];
-      t.not_finite |= run(a, e, t.moved2);
-    });
-    const SweepTally all = merge_tallies(w);
-    bad |= all.not_finite;
-    w.moved2 = all.moved2;
-  }
-
-  // Stages 6-7 for grains [k0, k1). Returns 1 if a grain's state is not finite; raises moved2
-  // to the largest squared displacement of the new positions since the last rebuild.
-  static auto integrate_range(World& w) {
     Grains& g = w.g;
+    const std::size_t n = g.size();
     const double dt = w.dt;
     const double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
     const double *imx = g.inv_mx.data(), *imy = g.inv_my.data(), *ii = g.inv_i.data();
     double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     double *x = g.x.data(), *y = g.y.data(), *th = g.theta.data(), *rot = g.rot_accum.data();
     double *wax = w.ax.data(), *way = w.ay.data(), *wal = w.alpha.data();
-    const double *xr = w.x_ref.data(), *yr = w.y_ref.data();
-    return [=](std::size_t k0, std::size_t k1, double& moved2) __attribute__((always_inline)) {
-      int flag = 0;
-      double m = moved2;
-      // plain arithmetic on arrays indexed by k: `omp simd` lets the compiler vectorise it,
-      // each lane with the scalar bits (core/parallel.hpp, parallel_any_simd)
-#pragma omp simd reduction(| : flag) reduction(max : m)
-      for (std::size_t k = k0; k < k1; ++k) {
-        const double ax = fx[k] * imx[k], ay = fy[k] * imy[k], al = tq[k] * ii[k];
-        vx[k] += ax * dt; vy[k] += ay * dt; om[k] += al * dt;
-        const double xk = x[k] + vx[k] * dt, yk = y[k] + vy[k] * dt;
-        x[k] = xk; y[k] = yk;
-        const double dth = om[k] * dt;
-        th[k] += dth; rot[k] += dth;
-        wax[k] = ax; way[k] = ay; wal[k] = al;
-        // the operations of pack(), so advance() decides on the bits step() would
-        const double dx = xk - xr[k], dy = yk - yr[k], d2 = dx * dx + dy * dy;
-        m = d2 > m ? d2 : m;
-        flag |= int(!std::isfinite(xk + yk + om[k]));
-      }
-      moved2 = m;
-      return flag;
-    };
-  }
-
-  // Per-thread results of a parallel pass, zeroed (World::tally).
-  static SweepTally* tallies(World& w) {
-    const std::size_t nt = std::size_t(omp_get_max_threads());
-    if (w.tally.size() < nt) w.tally.resize(nt);  // once per thread count, not per step
-    for (auto& t : w.tally) t = SweepTally{};
-    return w.tally.data();
-  }
-  static SweepTally merge_tallies(const World& w) {
-    SweepTally all;
-    for (const auto& t : w.tally) {
-      all.overlap |= t.overlap; all.not_finite |= t.not_finite;
-      all.moved2 = t.moved2 > all.moved2 ? t.moved2 : all.moved2;
-    }
-    return all;
-  }
-
-  // A step nobody looks at between its forces and its kick: stages 1-7 as one sweep along
-  // the grains, so what a stage writes of a grain is read by the next while it is still in
-  // cache (at N = 72000 the staged step streams about 860 B per grain through memory, the
-  // sweep about 600: issue 5). Every grain and pair goes through the same operations as in
-  // step(), so the bits are step()'s (unit test world/fused_step_gives_the_bits_of_the_staged_step).
-  //
-  // The skin check (stage 2) must come before the first pack, so it reads World::moved2,
-  // which the last kick-drift recorded with the operations pack() uses. Then each thread
-  // sweeps its range [a, e) of grains, with R = reach = max(j - i) over the pairs:
-  //   phase 0  pack grains [a, a + R) (the previous range's last pairs read them)
-  //   phase 1  block by block: pack ahead; the pairs whose first grain is R behind the
-  //            pack; grain-wall contacts, gather and (no rolling) kick-drift of the grains
-  //            whose pairs are all done, from a + R on
-  //   phase 2  the same for grains [a, a + R), whose pairs with the previous range are done
-  // With rolling resistance (stage 5), the pair torques follow the gather by R grains and
-  // the per-grain sums and the kick-drift follow the torques:
-  //   phase 1  also the torques of rows [a + R, e - R) and the sums of grains [a + 2R, e - R)
-  //   phase 3  the torques of rows [a, a + R) and [e - R, e)
-  //   phase 4  the sums and kick-drift of grains [a, a + 2R) and [e - R, e)
-  // Falls back to step() when the skin check is not known (positions set outside the step)
-  // or the ranges are too short for the phases (small or unsorted scenes).
-  static bool fuses(const World& w) {
-    const std::size_t n = w.n_grains();
-    const std::size_t threads = parallel_worth(n) ? std::size_t(omp_get_max_threads()) : 1;
-    return n > 0 && 4 * std::size_t(w.by_grain.reach) + 1 <= n / threads;
-  }
-  static StepFlags advance(World& w) {
-    auto nobody = [](const World&) {};
-    if (w.moved2_step != w.step) return step(w, nobody);
-    if (needs_rebuild(w, w.moved2)) rebuild_pairs(w);
-    if (!fuses(w)) return step(w, nobody);
-    SweepTally* tally = tallies(w);
-    if (w.n_materials == 1) sweep<true>(w, tally);
-    else sweep<false>(w, tally);
-    const SweepTally all = merge_tallies(w);
-    w.pairs_evaluated = true;
-    w.moved2 = all.moved2;
-    wall_loads(w);
-    move_walls(w.walls, w.t, w.dt);
-    w.t += w.dt;
-    ++w.step;
-    w.moved2_step = w.step;
-    return StepFlags{all.overlap, all.not_finite};
-  }
-
-  template <bool OneMaterial>
-  static void sweep(World& w, SweepTally* tally) {
-    constexpr bool roll = Model::Rolling::active;
-    const std::size_t R = std::size_t(w.by_grain.reach);
-    const std::uint32_t* row = w.by_grain.row.data();
-    const std::uint32_t* woff = w.wall_offset.data();
-    auto pack1 = pack_range(w);
-    auto pairs1 = pair_contacts<OneMaterial>(w);
-    auto wall1 = wall_contact(w);
-    auto sums = grain_sums(w);
-    auto kick = integrate_range(w);
-    auto torques = pair_torques(w);
-    auto roll_sums = add_rolling(w);
-    constexpr std::size_t block = 256;
-    parallel_phases(w.n_grains(), roll ? 5 : 3, [=](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
-      SweepTally& t = tally[omp_get_thread_num()];
-      // grain-wall contacts and stage 4 of grains [k0, k1), then (no rolling) stages 6-7
-      auto forces_of = [&](std::size_t k0, std::size_t k1) __attribute__((always_inline)) {
-        for (std::size_t k = k0; k < k1; ++k) {
-          if (__builtin_expect(woff[k] != woff[k + 1], 0))
-            for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) t.overlap |= wall1(q);
-          sums(k);
-        }
-        if constexpr (!roll) t.not_finite |= kick(k0, k1, t.moved2);
-      };
-      // stage 5's sums and stages 6-7 of grains [k0, k1) (rolling)
-      auto finish = [&](std::size_t k0, std::size_t k1) __attribute__((always_inline)) {
-        for (std::size_t k = k0; k < k1; ++k) roll_sums(k);
-        t.not_finite |= kick(k0, k1, t.moved2);
-      };
-      const std::size_t h1 = a + R, h2 = a + 2 * R;  // fuses(): e - a > 4R
-      if (phase == 0) {
-        pack1(a, h1);
-      } else if (phase == 1) {
-        std::size_t g = h1, c = a, s = h1, tr = h1, f = h2;  // fronts: pack, pairs, gather, torques, sums
-        while (g < e) {
-          const std::size_t g1 = std::min(g + block, e);
-          pack1(g, g1);
-          g = g1;
-          const std::size_t c1 = g == e ? e : g - R;
-          if (c1 > c) { t.overlap |= pairs1(row[c], row[c1]); c = c1; }
-          if (c > s) { forces_of(s, c); s = c; }
-          if constexpr (roll) {
-            const std::size_t t1 = std::min(s - R, e - R);
-            if (t1 > tr) { torques(row[tr], row[t1]); tr = t1; }
-            if (tr > f) { finish(f, tr); f = tr; }
-          }
-        }
-      } else if (phase == 2) {
-        forces_of(a, h1);
-      } else if (phase == 3) {
-        torques(row[a], row[h1]);
-        torques(row[e - R], row[e]);
-      } else {
-        finish(a, h2);
-        finish(e - R, e);
-      }
+    const int flag = parallel_any_simd(n, [=](std::size_t k) __attribute__((always_inline)) {
+      const double ax = fx[k] * imx[k], ay = fy[k] * imy[k], al = tq[k] * ii[k];
+      vx[k] += ax * dt; vy[k] += ay * dt; om[k] += al * dt;
+      x[k] += vx[k] * dt; y[k] += vy[k] * dt;
+      const double dth = om[k] * dt;
+      th[k] += dth; rot[k] += dth;
+      wax[k] = ax; way[k] = ay; wal[k] = al;
+      return int(!std::isfinite(x[k] + y[k] + om[k]));
     });
+    bad |= flag;
   }
 
   // Forces at the current positions (stages 1-5), without advancing time. sweep = false runs
@@ -674,7 +500,6 @@ struct Stepper {
     move_walls(w.walls, w.t, w.dt);
     w.t += w.dt;
     ++w.step;
-    w.moved2_step = w.step;  // integrate() recorded the next skin check
     return f;
   }
 };

@@ -91,13 +91,6 @@ struct PairState {
   bool slipping = false;
 };
 
-// What one thread's share of a parallel pass reports (World::tally): the flags of StepFlags and
-// the largest squared displacement since the last rebuild of the positions it wrote.
-struct alignas(64) SweepTally {
-  int overlap = 0, not_finite = 0;
-  double moved2 = 0.0;
-};
-
 struct World {
   // grains and what they are made of
   Grains g;
@@ -125,13 +118,6 @@ struct World {
   std::vector<Vec2> wall_a_ref, wall_b_ref;
   CellGrid grid;
   long long rebuilds = 0;
-  // The next step's skin check, known before it packs the grains: the largest squared
-  // displacement since the last rebuild of the positions the last kick-drift wrote, valid
-  // at step moved2_step (-1: positions set otherwise, e.g. built or read from a checkpoint).
-  // Stepper::advance reads it; step() measures the displacement itself.
-  double moved2 = 0.0;
-  long long moved2_step = -1;
-  std::vector<SweepTally> tally;  // one per thread (scratch of the step)
 
   // clock and checks
   double t = 0.0;

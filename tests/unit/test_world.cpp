@@ -142,47 +142,6 @@ BOOST_AUTO_TEST_CASE(rolling_sweep_gives_the_bits_of_the_stages_in_turn) {
   omp_set_num_threads(saved);
 }
 
-// A step nobody looks at (Stepper::advance: stages 1-7 as one sweep along the grains) and
-// the staged step (Stepper::step): the same bits over steps with rebuilds and wall contacts,
-// on one and on two threads, with rolling resistance (the thesis model) and without.
-BOOST_AUTO_TEST_CASE(one_sweep_step_gives_the_bits_of_the_staged_step) {
-  const int saved = omp_get_max_threads();
-  for (bool rolling : {true, false}) {
-    Scene s = pile_scene(4000, 1.0);
-    if (!rolling) { s.tangential = TangentialLawKind::visco_elastic; s.rolling = RollingLawKind::none; }
-    const World w0 = run_steps(s, NeighbourKind::cell_grid, 800);
-    for (int threads : {1, 2}) {
-      omp_set_num_threads(threads);
-      World a = w0, b = w0;
-      long long swept = 0;
-      const long long steps = 700;
-      with_model(a, [&](auto model) {
-        using S = Stepper<decltype(model)>;
-        BOOST_TEST(decltype(model)::Rolling::active == rolling);
-        for (long long k = 0; k < steps; ++k) S::step(a, [](const World&) {});
-        for (long long k = 0; k < steps; ++k) {
-          swept += b.moved2_step == b.step && S::fuses(b);
-          S::advance(b);
-        }
-      });
-      BOOST_TEST(swept >= steps - 10);           // the sweep ran (not the fallback to step())
-      BOOST_TEST(a.rebuilds > w0.rebuilds);      // through rebuilds of the pair lists
-      BOOST_TEST(a.rebuilds == b.rebuilds);
-      BOOST_TEST(a.count_wall_contacts() > 20u);  // and grain-wall contacts
-      BOOST_TEST(a.count_contacts() > 1000u);
-      check_same_state(a, b);
-      BOOST_TEST(same_bits(a.g.fy, b.g.fy));
-      BOOST_TEST(same_bits(a.g.theta, b.g.theta));
-      BOOST_TEST(same_bits(a.cg.ds, b.cg.ds));
-      BOOST_TEST(same_bits(a.cw.ds, b.cw.ds));
-      BOOST_TEST(same_bits(a.cg.troll, b.cg.troll));
-      BOOST_TEST(a.walls[0].work == b.walls[0].work);
-      BOOST_TEST(a.walls[0].force.y() == b.walls[0].force.y());
-    }
-  }
-  omp_set_num_threads(saved);
-}
-
 BOOST_AUTO_TEST_CASE(one_grain_scene_builds_no_grid) {
   Scene s = pile_scene(1, 0.01);
   const World w = build_world(s);
