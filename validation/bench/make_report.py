@@ -133,7 +133,8 @@ def cmd_record(a):
                    contacts_per_particle=j["contacts_per_particle"], rebuilds=j["rebuilds"],
                    wall_contacts=j.get("wall_contacts"), pairs_per_particle=j.get("pairs_per_particle"),
                    mass=j.get("mass"), peak_rss_mb=j["peak_rss_mb"], cpu_percent=tm["cpu_percent"],
-                   state_hash=j.get("state_hash"), simd_width=j.get("simd_width"))
+                   state_hash=j.get("state_hash"), simd_width=j.get("simd_width"),
+                   order=j.get("order"), reach=j.get("reach"))
     rec["process_wall_s"] = tm["wall_s"]
     with open(a.runs, "a") as f:
         f.write(json.dumps(rec) + "\n")
@@ -236,6 +237,16 @@ def cmd_report(a):
     if widths:
         w("- dem2d pair loop: %s contacts per vector (`simd_width`; 4 = AVX2 build, -march=x86-64-v3, "
           "2 = SSE2), as `dem2d bench --json` printed it" % " / ".join(str(x) for x in widths))
+    orders = sorted({r.get("order") for r in runs if r.get("code") == "dem2d" and r.get("order")})
+    if orders:
+        reach = {}
+        for r in runs:
+            if r.get("code") == "dem2d" and r.get("reach") is not None:
+                reach.setdefault(r["N"], set()).add(r["reach"])
+        w("- dem2d grain numbering: %s (`dem2d bench --order`; grid: the pile's grains renumbered strip by strip, "
+          "strips one grid cell wide across the pile's shorter side, the same configuration; LAMMPS keeps its own "
+          "spatial sort of the atoms, `atom_modify sort`, on by default and left so by the peers' inputs); reach = max(j - i) of a pair: %s" % (
+              " / ".join(orders), ", ".join("%d at N %d" % (max(v), N) for N, v in sorted(reach.items()))))
     w("- LAMMPS: %s (Debian package), inputs `lammps/in.bench` + `model_hh.in` / `model_granroll.in` of the peers, "
       "run by the peers' `run_one.sh` (2 ranks: `mpirun --bind-to core -np 2`)" % (meta.get("lammps_version") or "?"))
     pinned = sorted({r.get("cpu") for r in runs if r.get("cpu")})
