@@ -8,21 +8,33 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -O3 without -ffast-math: results must be reproducible bit for bit (brief, point 4).
-# The pair loop takes simd_width contacts at once (core/simd.hpp): 4 with AVX2 (x86-64-v3)
-# when the building machine has it, else 2 (SSE2). No FMA anywhere, so each lane does the
-# scalar code's operations exactly and both widths give the same bits: -ffp-contract=off stops
-# the compiler fusing a * b + c, and -mno-fma stops Eigen, which calls FMA itself when the
-# target has it (seen: x86-64-v3 alone changed the bench pile's state_hash through the walls).
+# The pair loop takes simd_width contacts at once (core/simd.hpp): 8 with AVX-512 (x86-64-v4),
+# 4 with AVX2 (x86-64-v3), else 2 (SSE2), the widest the building machine has. No FMA
+# anywhere, so each lane does the scalar code's operations exactly and every width gives the
+# same bits: -ffp-contract=off stops the compiler fusing a * b + c, and -mno-fma stops Eigen,
+# which calls FMA itself when the target has it (seen: x86-64-v3 alone changed the bench
+# pile's state_hash through the walls). Eigen will not build for AVX-512 without FMA, so the
+# x86-64-v4 build turns Eigen's own vectorisation off (it is used for 2-vectors and small
+# matrices only; the bench piles' state_hash is the one of the x86-64-v3 build).
 include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v4\") ? 0 : 1; }"
+  DEM2D_HOST_HAS_X86_64_V4)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
   DEM2D_HOST_HAS_X86_64_V3)
-if(DEM2D_HOST_HAS_X86_64_V3)
+if(DEM2D_HOST_HAS_X86_64_V4)
+  set(DEM2D_ARCH_DEFAULT x86-64-v4)
+elseif(DEM2D_HOST_HAS_X86_64_V3)
   set(DEM2D_ARCH_DEFAULT x86-64-v3)
 else()
   set(DEM2D_ARCH_DEFAULT x86-64-v2)
 endif()
-set(DEM2D_ARCH ${DEM2D_ARCH_DEFAULT} CACHE STRING "-march= of the build (x86-64-v2: SSE2 lanes, x86-64-v3: AVX2 lanes)")
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DEM2D_ARCH} -mno-fma -ffp-contract=off -DNDEBUG")
+set(DEM2D_ARCH ${DEM2D_ARCH_DEFAULT} CACHE STRING
+    "-march= of the build (x86-64-v2: SSE2 lanes, x86-64-v3: AVX2 lanes, x86-64-v4: AVX-512 lanes)")
+set(DEM2D_ARCH_FLAGS "-march=${DEM2D_ARCH} -mno-fma -ffp-contract=off")
+if(DEM2D_ARCH STREQUAL "x86-64-v4")
+  string(APPEND DEM2D_ARCH_FLAGS " -DEIGEN_DONT_VECTORIZE")
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 ${DEM2D_ARCH_FLAGS} -DNDEBUG")
 message(STATUS "dem2d: -march=${DEM2D_ARCH}")
 # GCC notes that a 32-byte vector (vdouble4, core/simd.hpp) passed by value has another ABI
 # without AVX; every such function is inline in one build, so the note is noise.

@@ -19,7 +19,9 @@
 
 namespace dem2d {
 
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+inline constexpr int simd_width = 8;  // 512-bit lanes (x86-64-v4)
+#elif defined(__AVX__)
 inline constexpr int simd_width = 4;  // 256-bit lanes (x86-64-v3)
 #else
 inline constexpr int simd_width = 2;  // 128-bit lanes (SSE2, every x86-64)
@@ -46,7 +48,9 @@ inline vmask not_of(vmask m) { return ~m; }
 
 inline bool any_of(bool m) { return m; }
 inline bool any_of(vmask m) {  // the lanes' sign bits in one instruction
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+  return _mm512_test_epi64_mask((__m512i)m, (__m512i)m) != 0;
+#elif defined(__AVX__)
   return _mm256_movemask_pd((__m256d)m) != 0;
 #else
   return _mm_movemask_pd((__m128d)m) != 0;
@@ -62,7 +66,9 @@ inline vdouble abs_of(vdouble v) {
 // Correctly rounded in both forms (IEEE 754), so the lanes equal std::sqrt.
 inline double sqrt_of(double v) { return std::sqrt(v); }
 inline vdouble sqrt_of(vdouble v) {
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+  return (vdouble)_mm512_sqrt_pd((__m512d)v);
+#elif defined(__AVX__)
   return (vdouble)_mm256_sqrt_pd((__m256d)v);
 #else
   return (vdouble)_mm_sqrt_pd((__m128d)v);
@@ -89,7 +95,29 @@ inline vdouble4 load4(const double* p) { vdouble4 v; std::memcpy(&v, p, sizeof v
 // gather4 puts field f of the record at rec[l] + offset into lane l of out[f]; scatter4 is the
 // reverse. A transpose in registers: W wide loads or stores instead of 4 W scalar ones.
 typedef long long vindex __attribute__((vector_size(8 * simd_width)));
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+// Records l = 0..7 as out[f] lane l: pairs of records as one 512-bit value ([rec 2m | rec 2m+1]),
+// then two rounds of two-source permutes (one instruction each).
+inline vdouble join4(const double* lo, const double* hi) {
+  vdouble4 a, b;
+  std::memcpy(&a, lo, sizeof a); std::memcpy(&b, hi, sizeof b);
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+inline void transpose_records(vdouble a, vdouble c, vdouble e, vdouble g, vdouble out[4]) {
+  const vdouble t0 = __builtin_shuffle(a, c, vindex{0, 4, 8, 12, 1, 5, 9, 13});   // f0, f1 of records 0-3
+  const vdouble t1 = __builtin_shuffle(a, c, vindex{2, 6, 10, 14, 3, 7, 11, 15});  // f2, f3 of records 0-3
+  const vdouble t2 = __builtin_shuffle(e, g, vindex{0, 4, 8, 12, 1, 5, 9, 13});   // records 4-7
+  const vdouble t3 = __builtin_shuffle(e, g, vindex{2, 6, 10, 14, 3, 7, 11, 15});
+  out[0] = __builtin_shuffle(t0, t2, vindex{0, 1, 2, 3, 8, 9, 10, 11});
+  out[1] = __builtin_shuffle(t0, t2, vindex{4, 5, 6, 7, 12, 13, 14, 15});
+  out[2] = __builtin_shuffle(t1, t3, vindex{0, 1, 2, 3, 8, 9, 10, 11});
+  out[3] = __builtin_shuffle(t1, t3, vindex{4, 5, 6, 7, 12, 13, 14, 15});
+}
+inline void store_halves(double* lo, double* hi, vdouble v) {
+  const vdouble4 a = __builtin_shufflevector(v, v, 0, 1, 2, 3), b = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+  std::memcpy(lo, &a, sizeof a); std::memcpy(hi, &b, sizeof b);
+}
+#elif defined(__AVX__)
 // 4 x 4 transpose: row l of the result is column l of the input
 inline void transpose4x4(vdouble a, vdouble b, vdouble c, vdouble d, vdouble out[4]) {
   const vdouble t0 = __builtin_shuffle(a, b, vindex{0, 4, 2, 6});  // a0 b0 a2 b2
@@ -109,7 +137,10 @@ inline void store(double* p, vdouble v) { std::memcpy(p, &v, sizeof v); }
 // Written out lane by lane (no loops over lanes): a loop over an array of lanes made GCC copy
 // the records through the stack.
 inline void gather4(const double* const rec[simd_width], std::size_t offset, vdouble out[4]) {
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+  transpose_records(join4(rec[0] + offset, rec[1] + offset), join4(rec[2] + offset, rec[3] + offset),
+                    join4(rec[4] + offset, rec[5] + offset), join4(rec[6] + offset, rec[7] + offset), out);
+#elif defined(__AVX__)
   transpose4x4(load(rec[0] + offset), load(rec[1] + offset), load(rec[2] + offset),
                load(rec[3] + offset), out);
 #else
@@ -123,7 +154,16 @@ inline void gather4(const double* const rec[simd_width], std::size_t offset, vdo
 }
 
 inline void scatter4(vdouble f0, vdouble f1, vdouble f2, vdouble f3, double* const rec[simd_width]) {
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+  const vdouble u0 = __builtin_shuffle(f0, f1, vindex{0, 8, 1, 9, 2, 10, 3, 11});  // (f0, f1) of lanes 0-3
+  const vdouble u1 = __builtin_shuffle(f0, f1, vindex{4, 12, 5, 13, 6, 14, 7, 15});
+  const vdouble u2 = __builtin_shuffle(f2, f3, vindex{0, 8, 1, 9, 2, 10, 3, 11});  // (f2, f3) of lanes 0-3
+  const vdouble u3 = __builtin_shuffle(f2, f3, vindex{4, 12, 5, 13, 6, 14, 7, 15});
+  store_halves(rec[0], rec[1], __builtin_shuffle(u0, u2, vindex{0, 1, 8, 9, 2, 3, 10, 11}));
+  store_halves(rec[2], rec[3], __builtin_shuffle(u0, u2, vindex{4, 5, 12, 13, 6, 7, 14, 15}));
+  store_halves(rec[4], rec[5], __builtin_shuffle(u1, u3, vindex{0, 1, 8, 9, 2, 3, 10, 11}));
+  store_halves(rec[6], rec[7], __builtin_shuffle(u1, u3, vindex{4, 5, 12, 13, 6, 7, 14, 15}));
+#elif defined(__AVX__)
   vdouble r[4];
   transpose4x4(f0, f1, f2, f3, r);
   store(rec[0], r[0]); store(rec[1], r[1]); store(rec[2], r[2]); store(rec[3], r[3]);

@@ -99,10 +99,10 @@ struct Stepper {
       const T VY = load(vy + k, T{}) + load(ay + k, T{}) * h;
       const T WW = load(om + k, T{}) + load(al + k, T{}) * h;
       double* rec[W];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].x;
       scatter4(X, Y, load(r + k, T{}), VX, rec);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].vy;
       scatter4(VY, WW, T{}, T{}, rec);
       const T dx = X - load(xr + k, T{}), dy = Y - load(yr + k, T{});
@@ -152,7 +152,7 @@ struct Stepper {
       using T = decltype(tag);
       constexpr std::size_t W = sizeof(T) / sizeof(double);
       const double* ra[W]; const double* rb[W];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) { ra[l] = &hot[pi[p0 + l]].x; rb[l] = &hot[pj[p0 + l]].x; }
       T A[4], A2[4], B[4], B2[4];  // (x, y, r, vx) and (vy, w, -, -) of i and of j
       gather4(ra, 0, A); gather4(ra, 4, A2); gather4(rb, 0, B); gather4(rb, 4, B2);
@@ -172,7 +172,7 @@ struct Stepper {
       const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
       scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), normal, rec);
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
@@ -360,7 +360,7 @@ struct Stepper {
       if (one_material)
         for (; p + W <= p1; p += W) {
           const double* ra[W]; const double* rb[W];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
           for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
           vdouble A[4], B[4];
           gather4(ra, 0, A); gather4(rb, 0, B);
