@@ -10,7 +10,7 @@ set xlabel 'N (grains)'
 set ylabel 'wall time per particle-step [ns]'
 set key outside right top
 set grid
-set title 'dem2d vs LAMMPS, same pile, same run (median, bars min-max) - indicative only'
+set title 'dem2d vs LAMMPS, same pile, same run (median, bars min-max)'
 plot 'cost_vs_n.dat' using 1:2:3:4 with yerrorlines lc rgb '#1f77b4' lw 2 pt 7 title 'dem2d plain, 1 thread', \
      'cost_vs_n.dat' using 1:5:6:7 with yerrorlines lc rgb '#d62728' lw 2 pt 7 title 'dem2d thesis, 1 thread', \
      'cost_vs_n.dat' using 1:8:9:10 with yerrorlines lc rgb '#1f77b4' lw 2 pt 5 dt 3 title 'dem2d plain, 2 threads', \
