@@ -6,7 +6,8 @@
 // body is reached through a reference, and as far as the compiler knows a store in the loop
 // may change it (a double stored through a pointer may be one of its captured doubles), so
 // it reloaded the captured values each iteration; a local copy whose address never escapes
-// keeps them in registers (instructions of the one-thread step: see below).
+// keeps them in registers (callgrind, bench N 4500: 18 % fewer instructions per
+// one-thread step for the plain model, 13 % for the thesis model, the same bits).
 #pragma once
 #include <cstddef>
 #include <omp.h>
