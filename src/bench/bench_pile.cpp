@@ -60,9 +60,14 @@ PileConfig make_rows(int n, unsigned long seed) {
   return c;
 }
 
-void order_along_grid(PileConfig& c, double cell) {
+namespace {
+constexpr double pile_skin = 1e-4;  // [m], the neighbour skin of pile_scene
+}
+
+void order_along_grid(PileConfig& c) {
   const std::size_t n = c.x.size();
   if (n == 0) return;
+  const double cell = *std::max_element(c.d.begin(), c.d.end()) + pile_skin;  // the grid's cell
   const auto [xlo, xhi] = std::minmax_element(c.x.begin(), c.x.end());
   const auto [ylo, yhi] = std::minmax_element(c.y.begin(), c.y.end());
   // strips across the shorter side: columns of a wide pile, rows of a tall one

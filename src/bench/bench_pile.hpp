@@ -19,16 +19,15 @@ PileConfig read_lammps_data(const std::string& path);
 // A pile made here when no peer file is given: rows of touching grains (gen_init.py's layout).
 PileConfig make_rows(int n, unsigned long seed);
 
-// Numbers the grains strip by strip along the grid: strips one grid cell wide (`cell` [m])
-// across the shorter side of the pile, each strip in order along it. Neighbours are then at
+// Numbers the grains strip by strip along the grid: strips one grid cell wide (d_max + the
+// skin of pile_scene) across the shorter side of the pile, each strip in order along it. Neighbours are then at
 // most about two strips apart in index (reach = max(j - i) about 120 for this pile at any N),
 // where the file's row-by-row order puts them a whole row apart (reach 1686 at N = 72000):
 // the pair loop and the gather then find both grains of a pair in cache. The same pile;
 // only the grains' numbering changes.
-void order_along_grid(PileConfig& c, double cell);
+void order_along_grid(PileConfig& c);
 
 enum class BenchModel { plain, thesis };
-inline constexpr double pile_skin = 1e-4;  // [m], the neighbour skin of pile_scene
 
 // The scene of the peers' benchmark. plain: spring-dashpot + tangential spring capped at
 // mu Fn (LAMMPS gran/hooke/history); thesis: stick-slip (mu_s 0.5, mu_k 0.4) + shifted-normal

@@ -7,7 +7,6 @@
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fmt/format.h>
@@ -43,7 +42,6 @@ struct BenchArgs {
   std::string from;
   std::string mass = "auto";
   bool json = false;
-  int resort_every = 0;
   std::string order = "grid";
 };
 }  // namespace
@@ -66,11 +64,7 @@ void add_bench(CLI::App& app) {
   sub->callback([a]() {
     omp_set_num_threads(a->threads);
     bench::PileConfig cfg = a->from.empty() ? bench::make_rows(a->n, 1) : bench::read_lammps_data(a->from);
-    if (a->order == "grid") {  // strips one grid cell wide: d_max + the skin of pile_scene
-      double dmax = 0;
-      for (double d : cfg.d) dmax = std::max(dmax, d);
-      bench::order_along_grid(cfg, dmax + bench::pile_skin);
-    }
+    if (a->order == "grid") bench::order_along_grid(cfg);
     const auto model = a->model == "plain" ? bench::BenchModel::plain : bench::BenchModel::thesis;
     const bool sphere = a->mass == "sphere" || (a->mass == "auto" && !a->from.empty());
     Scene s = bench::pile_scene(cfg, model, sphere);
