@@ -67,7 +67,9 @@ inline vdouble abs_of(vdouble v) {
 inline double sqrt_of(double v) { return std::sqrt(v); }
 inline vdouble sqrt_of(vdouble v) {
 #if defined(__AVX512F__)
-  return (vdouble)_mm512_sqrt_pd((__m512d)v);
+  // the masked form with every lane selected is the same instruction; GCC 12's _mm512_sqrt_pd
+  // passes an undefined source that -Wmaybe-uninitialized reports at every use
+  return (vdouble)_mm512_mask_sqrt_pd((__m512d)v, __mmask8(0xFF), (__m512d)v);
 #elif defined(__AVX__)
   return (vdouble)_mm256_sqrt_pd((__m256d)v);
 #else

@@ -314,6 +314,7 @@ bool Simulation::stage_done(const StageSpec& st) const {
 }
 
 void Simulation::fail_unstable(int overlap, int not_finite) {
+  (void)overlap;  // the one other cause: a step sets one flag or both, and not_finite is the one reported first
   const World& w = world_;
   index_t grain = -1;
   std::string cause;

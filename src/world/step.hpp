@@ -120,17 +120,17 @@ struct Stepper {
     return m;
   }
 
-  // Stage 3 for grain pairs and grain-wall pairs.
+  // Stage 3 for grain pairs and grain-wall pairs, in one parallel region (the grain-wall
+  // pairs, a few hundred, are split evenly after each thread's grain pairs).
   static void contacts(World& w, int& bad) {
     // one material: every pair has the same parameters, so simd_width pairs share one set
     // and go through the laws together; several: one pair at a time, the same kernel
-    if (w.n_materials == 1) grain_pairs<true>(w, bad);
-    else grain_pairs<false>(w, bad);
-    wall_pairs(w, bad);
+    if (w.n_materials == 1) bad |= grain_pairs<true>(w);
+    else bad |= grain_pairs<false>(w);
   }
 
   template <bool OneMaterial>
-  static void grain_pairs(World& w, int& bad) {
+  static int grain_pairs(World& w) {
     const std::size_t np = w.pairs.size();
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
@@ -181,34 +181,37 @@ struct Stepper {
     auto one = [=](std::size_t p) __attribute__((always_inline)) {
       return pairs_at(0.0, p, table[OneMaterial ? 0 : param[p]]);
     };
-    if constexpr (!OneMaterial) {
-      bad |= parallel_any(np, one);
-      return;
-    }
+    const std::size_t nw = w.wgrain.size();
+    auto walls = wall_pair(w);
+    if constexpr (!OneMaterial) return parallel_any_then(np, one, nw, walls);
     constexpr std::size_t W = simd_width;
     const ContactParams prm = table[0];
     auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
       return pairs_at(vdouble{}, blk * W, prm);
     };
     const std::size_t blocks = np / W;
-    int flag = parallel_any(blocks, lanes, np);
+    int flag = parallel_any_then(blocks, lanes, nw, walls, np);
     for (std::size_t p = blocks * W; p < np; ++p) flag |= one(p);  // the last np % W pairs
-    bad |= flag;
+    return flag;
   }
 
-  // grain-wall: few, serial
-  static void wall_pairs(World& w, int& bad) {
+  // The body of stage 3 for grain-wall pair p; returns the overlap flag.
+  static auto wall_pair(World& w) {
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const HotGrain* hot = w.hot.data();
-    ContactArrays& cw = w.cw;
-    int wflag = 0;
-    for (std::size_t p = 0; p < w.wgrain.size(); ++p) {
-      const index_t i = w.wgrain[p];
+    ContactArrays* cwp = &w.cw;
+    const index_t* wgrain = w.wgrain.data(); const index_t* wwall = w.wwall.data();
+    const Wall* walls = w.walls.data();
+    double* wpx = w.wpx.data(); double* wpy = w.wpy.data();
+    return [=](std::size_t p) {
+      ContactArrays& cw = *cwp;
+      int wflag = 0;
+      const index_t i = wgrain[p];
       const HotGrain& a = hot[i];
-      const Wall& wl = w.walls[w.wwall[p]];
+      const Wall& wl = walls[wwall[p]];
       const Vec2 q = closest_on_segment(wl.a, wl.b, Vec2(a.x, a.y));
       const Vec2 vq = wl.velocity_at(q);
-      w.wpx[p] = q.x(); w.wpy[p] = q.y();
+      wpx[p] = q.x(); wpy[p] = q.y();
       detail::PairResultT<double> r;
       typename Model::template HistoryT<double> h{};
       if constexpr (Model::has_history) h.ds = cw.ds[p];
@@ -219,15 +222,15 @@ struct Stepper {
       if (!touch) {
         cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.delta[p] = 0.0;
         cw.slip[p] = 0;
-        continue;
+        return wflag;
       }
       cw.fn[p] = r.fn; cw.ft[p] = r.ft; cw.delta[p] = r.delta; cw.nx[p] = r.nx; cw.ny[p] = r.ny;
       cw.slip[p] = r.slip;
       cw.fx[p] = -r.fn * r.nx - r.ft * r.ny;
       cw.fy[p] = -r.fn * r.ny + r.ft * r.nx;
       cw.ti[p] = a.r * r.ft;
-    }
-    bad |= wflag;
+      return wflag;
+    };
   }
 
   // Stage 4: forces and torques per grain (its pairs in ascending pair order, then its body
@@ -410,12 +413,13 @@ struct Stepper {
   // the pair torques `reach` grains behind it (the last ones read the next range's first
   // `reach` records, written in phase 0), the sums behind those; (2) the sums of its first
   // `reach` grains, whose pairs with the previous range are done once phase 1 is.
-  // A range shorter than `reach` (a small or unsorted scene) runs the stages one after the
+  // The ranges follow the threads' speeds (core/parallel.hpp), each at least
+  // parallel_min_range grains. If that is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
   // other, as does sweep = false (the unit test that compares the two).
   static bool sweeps(const World& w) {
     const std::size_t n = w.n_grains();
-    const std::size_t threads = parallel_worth(n) ? std::size_t(omp_get_max_threads()) : 1;
-    return std::size_t(w.by_grain.reach) + 1 <= n / threads;
+    const int threads = parallel_worth(n) ? omp_get_max_threads() : 1;
+    return std::size_t(w.by_grain.reach) + 1 <= parallel_min_range(n, threads);
   }
   static void gather_and_roll(World& w, bool sweep = true) {
     const std::size_t n = w.n_grains();

@@ -106,6 +106,10 @@ BOOST_AUTO_TEST_CASE(same_input_same_bits_on_one_and_two_threads) {
   const World b = run_steps(s, NeighbourKind::cell_grid, 1500);
   omp_set_num_threads(saved);
   BOOST_TEST(a.count_contacts() > 1000u);
+  // grain-wall contacts too: stage 3 runs them in the pair loop's parallel region
+  std::size_t on_walls = 0;
+  for (double fn : a.cw.fn) on_walls += fn > 0.0;
+  BOOST_TEST(on_walls > 20u);
   check_same_state(a, a2);
   check_same_state(a, b);
 }
