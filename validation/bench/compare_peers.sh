@@ -5,7 +5,8 @@
 # lammps/in.prep), then times LAMMPS and dem2d alternately (A B A B ...) on each pile:
 #   plain  block: LAMMPS gran/hooke/history (hh), 1 rank     vs dem2d --model plain,  1 thread
 #   thesis block: LAMMPS granular + rolling sds (granroll)   vs dem2d --model thesis, 1 thread
-#   threads block: dem2d 1 vs 2 threads (both models), LAMMPS 2 ranks (mpirun -np 2) for reference
+#   threads block: dem2d 1 vs 2 threads (both models), LAMMPS 2 ranks (mpirun -np 2) for reference,
+#                  and two one-thread dem2d runs at once on vCPUs 0 and 1 (what two processes get)
 # and writes reports/performance/{results.json,report.md,cost_vs_n.{png,gp,dat}}.
 # The figures mean something only on an otherwise idle machine: the load is recorded.
 #
@@ -165,6 +166,24 @@ run_dem2d() {  # block model N threads steps rep
   $PY record --runs "$RUNS" --code dem2d --block "$block" --model "$model" --n "$N" --par "$t" \
     --steps "$steps" --rep "$rep" --load "$load" --cpu "$cpu" --log "logs/dem2d/$tag.json" --time "logs/dem2d/$tag.time"
 }
+# Two one-thread runs at once, one pinned to each of vCPU 0 and 1: what the machine gives two
+# independent processes, beside which the two-thread speed-up can be read (the threads report).
+run_dem2d_side() {  # model N steps rep
+  local model=$1 N=$2 steps=$3 rep=$4 load c tag pids=()
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  for c in 0 1; do
+    tag=dem2d_${model}_N${N}_t1_r${rep}_side${c}
+    taskset -c "$c" /usr/bin/time -v -o "logs/dem2d/$tag.time" "$DEM2D" bench --from "data/prep_N$N.data" \
+      --model "$model" --threads 1 --steps "$steps" --json > "logs/dem2d/$tag.json" &
+    pids+=($!)
+  done
+  wait "${pids[@]}"
+  for c in 0 1; do
+    tag=dem2d_${model}_N${N}_t1_r${rep}_side${c}
+    $PY record --runs "$RUNS" --code dem2d --block side --model "$model" --n "$N" --par 1 \
+      --steps "$steps" --rep "$rep" --load "$load" --cpu "$c" --log "logs/dem2d/$tag.json" --time "logs/dem2d/$tag.time"
+  done
+}
 for N in $SIZES; do
   read -r WMM WM NFALL STEPS <<<"$(pile_params "$N")"
   [ "$QUICK" = 1 ] && STEPS=$((STEPS / 4))
@@ -174,6 +193,7 @@ for N in $SIZES; do
   for r in $(seq 1 "$REPS"); do
     run_dem2d threads plain "$N" 1 "$STEPS" "$r"; run_dem2d threads plain "$N" 2 "$STEPS" "$r"
     run_dem2d threads thesis "$N" 1 "$STEPS" "$r"; run_dem2d threads thesis "$N" 2 "$STEPS" "$r"
+    if [ "$NCPU" -ge 2 ]; then run_dem2d_side plain "$N" "$STEPS" "$r"; run_dem2d_side thesis "$N" "$STEPS" "$r"; fi
     run_lammps threads hh "$N" 2 "$STEPS" "$r"; run_lammps threads granroll "$N" 2 "$STEPS" "$r"
   done
 done

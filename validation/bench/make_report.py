@@ -310,9 +310,18 @@ def cmd_report(a):
     w("## Two threads\n")
     w("Own block, run alternately: dem2d 1 thread, dem2d 2 threads (each model), then LAMMPS 2 ranks "
       "(`mpirun -np 2`) for reference. LAMMPS 1 rank is from the block above.\n")
-    w("| model | N | dem2d 1 thread | dem2d 2 threads | dem2d speed-up | LAMMPS 1 rank | LAMMPS 2 ranks | LAMMPS speed-up "
-      "| LAMMPS 2 ranks / dem2d 2 threads |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("| model | N | dem2d 1 thread | dem2d 2 threads | dem2d speed-up | two 1-thread processes at once | LAMMPS 1 rank "
+      "| LAMMPS 2 ranks | LAMMPS speed-up | LAMMPS 2 ranks / dem2d 2 threads |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    # two one-thread processes at once (block "side", vCPU 0 and 1, same rep): their summed throughput
+    # over that of one one-thread run (the threads block's median)
+    def side_gain(dm, N, d1):
+        per_rep = {}
+        for r in sel("dem2d", dm, N, 1, "side"):
+            per_rep.setdefault(r["rep"], []).append(r["cost_ns"])
+        g = [d1 * sum(1.0 / x for x in xs) for xs in per_rep.values() if len(xs) == 2 and all(xs)]
+        return (med(g), min(g) if g else None, max(g) if g else None) if d1 else (None, None, None)
+    side = {}
     speedups = {}
     same_counts = True
     for dm in ("plain", "thesis"):
@@ -324,12 +333,21 @@ def cmd_report(a):
             l2 = stat(sel("lammps", pm, N, 2, "threads"))["median"]
             sp = d1 / d2 if d1 and d2 else None
             speedups[(dm, N)] = sp
-            w("| %s / %s | %d | %s | %s | **%s** | %s | %s | %s | %s |" % (
-                dm, pm, N, fmt(d1), fmt(d2), fmt(sp), fmt(l1), fmt(l2), fmt(l1 / l2 if l1 and l2 else None),
-                fmt(l2 / d2 if l2 and d2 else None)))
+            sg = side_gain(dm, N, d1)
+            side[(dm, N)] = sg[0]
+            w("| %s / %s | %d | %s | %s | **%s** | %s [%s–%s] | %s | %s | %s | %s |" % (
+                dm, pm, N, fmt(d1), fmt(d2), fmt(sp), fmt(sg[0]), fmt(sg[1]), fmt(sg[2]), fmt(l1), fmt(l2),
+                fmt(l1 / l2 if l1 and l2 else None), fmt(l2 / d2 if l2 and d2 else None)))
             for key in ("contacts_per_particle", "wall_contacts", "pairs_per_particle", "rebuilds"):
                 vals = {json.dumps(r.get(key)) for r in runs if r["code"] == "dem2d" and r["model"] == dm and r["N"] == N}
                 same_counts &= len(vals) <= 1
+    if any(v is not None for v in side.values()):
+        w("\n**Two processes at once.** The column \"two 1-thread processes at once\" is the summed throughput of two "
+          "`dem2d bench --threads 1` runs started together, one pinned to vCPU 0 and one to vCPU 1, over the throughput "
+          "of one one-thread run of the block (median over pairs [range]): what this machine gives two independent "
+          "jobs, such as `dem2d reproduce --jobs 2`. Where it is near 2 and the two-thread speed-up is not, the loss "
+          "is inside one process (both threads share memory and wait for each other at every stage); where it is "
+          "well below 2, the machine itself did not give two full cores at the time.\n")
     # state_hash: FNV-1a of the final grain state that `dem2d bench --json` prints (older records lack
     # the field; their JSON log still has it)
     def run_hash(r):
@@ -521,6 +539,7 @@ def cmd_report(a):
         json.dump(dict(meta=meta, runs=runs, medians_ns=summary,
                        ratio_lammps_over_dem2d={"%s|%d" % k: v for k, v in ratios.items()},
                        speedup_2_threads={"%s|%d" % k: v for k, v in speedups.items()},
+                       two_processes_gain={"%s|%d" % k: v for k, v in side.items()},
                        scaling_72000_over_4500=scal, targets=targets, indicative_only=not valid,
                        all_sizes=full), f, indent=1)
 
