@@ -137,25 +137,20 @@ inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
   }
 }
 
-// The same for a body that returns a flag; the result is the OR of all flags.
+namespace detail {
+
+// The OR of body(k) over [a, e), on the calling thread's own copy of the body.
 template <class Body>
-inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, 0, [&](std::size_t a, std::size_t e) {
-      auto b = body;
-      int flag = 0;
-      for (std::size_t k = a; k < e; ++k) flag |= b(k);
-      return flag;
-    }, [](int x, int y) { return x | y; });
-  }
+inline int any_over(const Body& body, std::size_t a, std::size_t e) {
   auto b = body;
   int flag = 0;
-  for (std::size_t k = 0; k < n; ++k) flag |= b(k);
+  for (std::size_t k = a; k < e; ++k) flag |= b(k);
   return flag;
 }
 
-// parallel_any over [0, n), then over [0, m) of a second body in the same region, split
+}  // namespace detail
+
+// parallel_any (below) over [0, n), then over [0, m) of a second body in the same region, split
 // evenly: a loop too short to pay for a region of its own (the grain-wall pairs after the
 // grain pairs). The result is the OR of all flags of both.
 template <class Body, class Then>
@@ -163,24 +158,19 @@ inline int parallel_any_then(std::size_t n, Body&& body, std::size_t m, Then&& t
   if (parallel_worth(work ? work : n)) {
     static thread_local ThreadShares shares;
     return detail::shared_ranges(shares, n, 0, [&](std::size_t a, std::size_t e) {
-      auto b = body;
-      int flag = 0;
-      for (std::size_t k = a; k < e; ++k) flag |= b(k);
-      return flag;
+      return detail::any_over(body, a, e);
     }, [](int x, int y) { return x | y; }, [&](int, int t, int nt) {
-      auto b = then;
-      int flag = 0;
-      for (std::size_t k = m * std::size_t(t) / std::size_t(nt); k < m * std::size_t(t + 1) / std::size_t(nt); ++k)
-        flag |= b(k);
-      return flag;
+      return detail::any_over(then, m * std::size_t(t) / std::size_t(nt), m * std::size_t(t + 1) / std::size_t(nt));
     });
   }
-  auto b = body;
-  int flag = 0;
-  for (std::size_t k = 0; k < n; ++k) flag |= b(k);
-  auto c = then;
-  for (std::size_t k = 0; k < m; ++k) flag |= c(k);
-  return flag;
+  const int flag = detail::any_over(body, 0, n);  // the first loop first, as in the region
+  return flag | detail::any_over(then, 0, m);
+}
+
+// The same as parallel_for for a body that returns a flag; the result is the OR of all flags.
+template <class Body>
+inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
+  return parallel_any_then(n, body, 0, [](std::size_t) { return 0; }, work);
 }
 
 // parallel_any for a body that is plain arithmetic on arrays indexed by k alone (no
