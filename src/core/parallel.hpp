@@ -34,7 +34,8 @@ inline bool parallel_worth(std::size_t work) { return work >= 2048 && omp_get_ma
 // The contiguous range of each thread of a team over n items, in thread order, in proportion
 // to the speed (items per second) each thread had on this loop in the earlier calls, smoothed
 // over about four calls. A share stays within [1/2, 3/2] of the equal one before it is
-// normalised, so a range never holds fewer than min_items(n, threads) items.
+// normalised, so a range never holds fewer than min_items(n, threads) items. A team of more
+// than max_threads gets equal ranges and is not timed.
 class ThreadShares {
  public:
   static constexpr int max_threads = 64;
@@ -52,7 +53,9 @@ class ThreadShares {
     return m > 1 ? m - 1 : 0;
   }
   // thread t's own record of its last call (its own cache line)
-  void measured(int t, std::size_t items, double seconds) { slot_[t] = {double(items), seconds}; }
+  void measured(int t, std::size_t items, double seconds) {
+    if (t < max_threads) slot_[t] = {double(items), seconds};
+  }
   // after the team has joined: the shares of the next call
   void update(int nt) {
     if (nt < 2 || nt > max_threads) return;
@@ -95,25 +98,23 @@ struct NoThen {
 
 // One parallel region over [0, n): each thread calls range(begin, end) on its own range of
 // `shares`, then then(result, t, nt) (a short second loop, not timed), and its result is
-// combined into `result` with `join`, in thread order.
+// combined into `result` with `join`, which must be exact in any order (OR, max).
 template <class R, class Range, class Join, class Then = NoThen>
 inline R shared_ranges(ThreadShares& shares, std::size_t n, R result, Range&& range, Join&& join,
                        Then&& then = Then{}) {
-  R part[ThreadShares::max_threads];
   int team = 1;
 #pragma omp parallel
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     if (t == 0) team = nt;
-    if (nt <= ThreadShares::max_threads) {
-      const std::size_t a = shares.bound(n, t, nt), e = shares.bound(n, t + 1, nt);
-      const double t0 = omp_get_wtime();
-      const R mine = range(a, e);
-      shares.measured(t, e - a, omp_get_wtime() - t0);
-      part[t] = join(mine, then(R{}, t, nt));
-    }
+    const std::size_t a = shares.bound(n, t, nt), e = shares.bound(n, t + 1, nt);
+    const double t0 = omp_get_wtime();
+    const R mine = range(a, e);
+    shares.measured(t, e - a, omp_get_wtime() - t0);
+    const R part = join(mine, then(R{}, t, nt));
+#pragma omp critical(dem2d_shared_ranges_join)
+    result = join(result, part);
   }
-  for (int t = 0; t < std::min(team, ThreadShares::max_threads); ++t) result = join(result, part[t]);
   shares.update(team);
   return result;
 }
@@ -215,14 +216,8 @@ inline double parallel_max(std::size_t n, Body&& body, std::size_t work = 0) {
   return largest(b, 0, n);
 }
 
-// The fewest items of a thread's range in parallel_phases for a loop of n items on `threads`
-// threads.
-inline std::size_t parallel_min_range(std::size_t n, int threads) {
-  return ThreadShares::min_items(n, threads);
-}
-
 // Splits [0, n) into one contiguous range per thread, in thread order (in proportion to the
-// threads' measured speeds, at least parallel_min_range(n, threads) each), and calls
+// threads' measured speeds, at least ThreadShares::min_items(n, threads) each), and calls
 // body(begin, end, phase) for phase 0, 1, ..., phases - 1: every thread ends a phase before
 // any thread starts the next. One thread: the phases in order over [0, n).
 template <class Body>
@@ -236,9 +231,7 @@ inline void parallel_phases(std::size_t n, int phases, Body&& body, std::size_t 
       auto b = body;
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
       if (t == 0) team = nt;
-      const bool timed = nt <= ThreadShares::max_threads;
-      const std::size_t a = timed ? shares.bound(n, t, nt) : n * std::size_t(t) / std::size_t(nt);
-      const std::size_t e = timed ? shares.bound(n, t + 1, nt) : n * std::size_t(t + 1) / std::size_t(nt);
+      const std::size_t a = shares.bound(n, t, nt), e = shares.bound(n, t + 1, nt);
       double busy = 0.0;
       for (int phase = 0; phase < phases; ++phase) {
         const double t0 = omp_get_wtime();
@@ -246,7 +239,7 @@ inline void parallel_phases(std::size_t n, int phases, Body&& body, std::size_t 
         busy += omp_get_wtime() - t0;
 #pragma omp barrier
       }
-      if (timed) shares.measured(t, e - a, busy);
+      shares.measured(t, e - a, busy);
     }
     shares.update(team);
   } else {

@@ -414,12 +414,12 @@ struct Stepper {
   // `reach` records, written in phase 0), the sums behind those; (2) the sums of its first
   // `reach` grains, whose pairs with the previous range are done once phase 1 is.
   // The ranges follow the threads' speeds (core/parallel.hpp), each at least
-  // parallel_min_range grains. If that is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
+  // ThreadShares::min_items grains. If that is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
   // other, as does sweep = false (the unit test that compares the two).
   static bool sweeps(const World& w) {
     const std::size_t n = w.n_grains();
     const int threads = parallel_worth(n) ? omp_get_max_threads() : 1;
-    return std::size_t(w.by_grain.reach) + 1 <= parallel_min_range(n, threads);
+    return std::size_t(w.by_grain.reach) + 1 <= ThreadShares::min_items(n, threads);
   }
   static void gather_and_roll(World& w, bool sweep = true) {
     const std::size_t n = w.n_grains();

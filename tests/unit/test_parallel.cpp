@@ -118,4 +118,41 @@ BOOST_AUTO_TEST_CASE(loops_visit_every_index_once_on_two_threads) {
   omp_set_num_threads(saved);
 }
 
+// A team larger than ThreadShares::max_threads gets equal ranges, untimed, and still covers
+// every index once (an earlier draft skipped the work of such a team altogether).
+BOOST_AUTO_TEST_CASE(loops_on_more_threads_than_timed_still_visit_every_index_once) {
+  const int saved = omp_get_max_threads();
+  const int team = ThreadShares::max_threads + 6;
+  omp_set_num_threads(team);
+  const std::size_t n = 5000, m = 100;
+  std::vector<int> seen(n, 0), seen_then(m, 0), phase_seen(2 * n, 0);
+  int* sp = seen.data();
+  int* tp = seen_then.data();
+  int* pp = phase_seen.data();
+  const int flag = parallel_any_then(n, [=](std::size_t k) {
+#pragma omp atomic
+    ++sp[k];
+    return int(k == n - 1);
+  }, m, [=](std::size_t k) {
+#pragma omp atomic
+    ++tp[k];
+    return 0;
+  });
+  const double largest = parallel_max(n, [=](std::size_t k) { return double(k); });
+  parallel_phases(n, 2, [=](std::size_t a, std::size_t e, int phase) {
+    for (std::size_t k = a; k < e; ++k) {
+#pragma omp atomic
+      ++pp[std::size_t(phase) * n + k];
+    }
+  });
+  omp_set_num_threads(saved);
+  BOOST_TEST(flag == 1);
+  BOOST_TEST(largest == double(n - 1));
+  std::size_t wrong = 0;
+  for (int v : seen) wrong += v != 1;
+  for (int v : seen_then) wrong += v != 1;
+  for (int v : phase_seen) wrong += v != 1;
+  BOOST_TEST(wrong == 0u);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
