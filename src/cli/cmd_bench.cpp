@@ -75,15 +75,14 @@ void add_bench(CLI::App& app) {
     long long rebuilds0 = 0;
     with_model(w, [&](auto m) {
       using S = Stepper<decltype(m)>;
-      auto none = [](const World&) {};
-      for (long long k = 0; k < settle; ++k) S::step(w, none);
+      for (long long k = 0; k < settle; ++k) S::step(w);
       rebuilds0 = w.rebuilds;
       // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed steps are
       // counted (instruction counts do not depend on the load of the machine); outside
       // valgrind these are a few no-op instructions.
       CALLGRIND_START_INSTRUMENTATION;
       const auto t0 = std::chrono::steady_clock::now();
-      for (long long k = 0; k < a->steps; ++k) S::step(w, none);
+      for (long long k = 0; k < a->steps; ++k) S::step(w);
       wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       CALLGRIND_STOP_INSTRUMENTATION;
     });

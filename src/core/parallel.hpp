@@ -174,46 +174,21 @@ inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
   return parallel_any_then(n, body, 0, [](std::size_t) { return 0; }, work);
 }
 
-// parallel_any for a body that is plain arithmetic on arrays indexed by k alone (no
-// indirection, no branches): `omp simd` lets the compiler vectorise it, which it cannot
-// prove safe itself for many arrays. Each lane does the same IEEE operations, so the
-// results are the same bits (no FMA contraction: -mno-fma -ffp-contract=off, CMakeLists.txt).
-template <class Body>
-inline int parallel_any_simd(std::size_t n, Body&& body, std::size_t work = 0) {
-  auto lanes = [](auto& b, std::size_t a, std::size_t e) __attribute__((always_inline)) {
-    int flag = 0;
-#pragma omp simd reduction(| : flag)
-    for (std::size_t k = a; k < e; ++k) flag |= b(k);
-    return flag;
-  };
+// range(begin, end) on each thread's own range of [0, n) (a copy of `range` per thread),
+// the results combined with `join`, which must be exact in any order (OR, max); on one
+// thread join(init, range(0, n)). For loops whose body wants its whole range at once (blocks
+// of simd_width grains, or stages fused block by block).
+template <class R, class Range, class Join>
+inline R parallel_reduce(std::size_t n, R init, Range&& range, Join&& join, std::size_t work = 0) {
   if (parallel_worth(work ? work : n)) {
     static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, 0, [&](std::size_t a, std::size_t e) {
-      auto b = body;
-      return lanes(b, a, e);
-    }, [](int x, int y) { return x | y; });
+    return detail::shared_ranges(shares, n, init, [&](std::size_t a, std::size_t e) {
+      auto r = range;
+      return r(a, e);
+    }, join);
   }
-  auto b = body;
-  return lanes(b, 0, n);
-}
-
-// The largest value of body(k) (>= 0).
-template <class Body>
-inline double parallel_max(std::size_t n, Body&& body, std::size_t work = 0) {
-  auto largest = [](auto& b, std::size_t a, std::size_t e) __attribute__((always_inline)) {
-    double m = 0.0;
-    for (std::size_t k = a; k < e; ++k) { const double v = b(k); m = v > m ? v : m; }
-    return m;
-  };
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, 0.0, [&](std::size_t a, std::size_t e) {
-      auto b = body;
-      return largest(b, a, e);
-    }, [](double x, double y) { return y > x ? y : x; });
-  }
-  auto b = body;
-  return largest(b, 0, n);
+  auto r = range;
+  return join(init, r(std::size_t(0), n));
 }
 
 // Splits [0, n) into one contiguous range per thread, in thread order (in proportion to the

@@ -183,6 +183,7 @@ void Simulation::load_checkpoint(h5::File& f) {
   g.rot_accum = f.read_doubles(c + "/rot_accum");
   w.ax = f.read_doubles(c + "/ax"); w.ay = f.read_doubles(c + "/ay"); w.alpha = f.read_doubles(c + "/alpha");
   w.x_ref = f.read_doubles(c + "/x_ref"); w.y_ref = f.read_doubles(c + "/y_ref");
+  w.grains_changed();
   w.body_ax = f.read_doubles(c + "/body_ax"); w.body_ay = f.read_doubles(c + "/body_ay");
   auto pi = f.read_ints(c + "/pair_i"), pj = f.read_ints(c + "/pair_j");
   w.pairs.clear();
@@ -382,7 +383,10 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
       if (!opt_.quiet) fmt::print(stderr, "stage {} '{}' at t = {:.6g} s\n", stage_ + 1, st.name, w.t);
     }
     while (!stage_done(st)) {
-      const StepFlags fl = S::step(w, observer);
+      // the observer's conditions, known before the step: the steps it skips run fused
+      bool due = hook || !energy0_set_ || (out_ && ((snap_every && w.step >= next_snapshot_step_) || snapshots_ == 0));
+      for (const auto& p : probes_) due = due || w.step >= p.next_step;
+      const StepFlags fl = S::step(w, observer, due);
       if (fl.overlap_too_large || fl.not_finite) fail_unstable(fl.overlap_too_large, fl.not_finite);
       if (next_checkpoint_step_ > 0 && w.step % next_checkpoint_step_ == 0) write_checkpoint();
       if (stop_requested() || w.step == opt_.stop_at_step) {

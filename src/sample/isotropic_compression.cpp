@@ -246,7 +246,7 @@ Prepared compress_isotropic(const Recipe& rc, bool progress) {
     using S = Stepper<decltype(model)>;
     while (!final_state) {
       const bool due = w.step % check_every == 0;
-      const StepFlags f = S::step(w, [&](const World& ww) { if (due) check(ww); });
+      const StepFlags f = S::step(w, [&](const World& ww) { check(ww); }, due);
       if (f.overlap_too_large || f.not_finite)
         throw InstabilityError(fmt::format("prepare: unstable at step {} (t = {:.6g} s): {}; lower eps "
                                            "(now {}) or inertial_number (now {})", w.step, w.t,

@@ -11,9 +11,14 @@
 //                  stages 4 and 5 then run as one sweep along the grains (gather_and_roll),
 //                  term for term the sums of the stages in turn
 //   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
-//   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
+//   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18), and stage 1 of step k + 1 for the
+//                  same grains while they are in cache (into World::hot_next, which the next
+//                  step takes instead of packing again)
 //   8 walls        prescribed and servo motions to t_{k+1}
-// The observer is called after stage 5, when positions, forces and v_k belong to time t_k.
+// The observer is called after stage 5, when positions, forces and v_k belong to time t_k. On
+// a step nobody observes, a model without rolling resistance runs stages 4, 6 and 7 as one
+// pass along the grains (finish_step): the grain arrays go through the cache once a step
+// instead of three times, and the step has two parallel regions instead of four.
 #pragma once
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
@@ -77,21 +82,18 @@ inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, 
 
 template <class Model>
 struct Stepper {
-  // Stage 1 (with the displacement check of stage 2): packs position, radius and the
-  // velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2 (eq. 2.20) of every grain; returns the
-  // largest squared displacement since the last rebuild.
-  static double pack(World& w) {
+  // The body of stage 1 for grains k .. k + W - 1 (W = 1 for T = double, simd_width for
+  // vdouble): position, radius and the velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2
+  // (eq. 2.20) into the records at `dest` (a transpose for vdouble); returns their largest
+  // squared displacement since the last rebuild (the check of stage 2).
+  static auto packer(World& w, HotGrain* dest) {
     const Grains& g = w.g;
-    const std::size_t n = g.size();
     const double h = 0.5 * w.dt;
-    HotGrain* hot = w.hot.data();
     const double *x = g.x.data(), *y = g.y.data(), *r = g.r.data();
     const double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     const double *ax = w.ax.data(), *ay = w.ay.data(), *al = w.alpha.data();
     const double *xr = w.x_ref.data(), *yr = w.y_ref.data();
-    // grains k .. k + W - 1 (W = 1 for T = double, simd_width for vdouble), written as
-    // records (a transpose for vdouble); returns their largest squared displacement
-    auto pack_at = [=](auto tag, std::size_t k) __attribute__((always_inline)) {
+    return [=](auto tag, std::size_t k) __attribute__((always_inline)) {
       using T = decltype(tag);
       constexpr std::size_t W = sizeof(T) / sizeof(double);
       const T X = load(x + k, T{}), Y = load(y + k, T{});
@@ -100,24 +102,43 @@ struct Stepper {
       const T WW = load(om + k, T{}) + load(al + k, T{}) * h;
       double* rec[W];
 #pragma GCC unroll 8
-      for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].x;
+      for (std::size_t l = 0; l < W; ++l) rec[l] = &dest[k + l].x;
       scatter4(X, Y, load(r + k, T{}), VX, rec);
 #pragma GCC unroll 8
-      for (std::size_t l = 0; l < W; ++l) rec[l] = &hot[k + l].vy;
+      for (std::size_t l = 0; l < W; ++l) rec[l] = &dest[k + l].vy;
       scatter4(VY, WW, T{}, T{}, rec);
       const T dx = X - load(xr + k, T{}), dy = Y - load(yr + k, T{});
       return max_lane(dx * dx + dy * dy);
     };
+  }
+
+  // Stage 1 for grains [a, e): simd_width grains at a time from a multiple of simd_width,
+  // the ones before and after alone (a lane does what a lone grain does: the same bits).
+  template <class Packer>
+  static double pack_range(const Packer& pk, std::size_t a, std::size_t e) {
     constexpr std::size_t W = simd_width;
-    const std::size_t blocks = n / W;
-    double m = parallel_max(blocks, [=](std::size_t blk) __attribute__((always_inline)) {
-      return pack_at(vdouble{}, blk * W);
-    }, n);
-    for (std::size_t k = blocks * W; k < n; ++k) {  // the last n % W grains
-      const double d2 = pack_at(0.0, k);
-      m = d2 > m ? d2 : m;
-    }
+    double m = 0.0;
+    auto keep = [&m](double d2) { m = d2 > m ? d2 : m; };
+    std::size_t k = a;
+    for (; k < e && k % W != 0; ++k) keep(pk(0.0, k));
+    for (; k + W <= e; k += W) keep(pk(vdouble{}, k));
+    for (; k < e; ++k) keep(pk(0.0, k));
     return m;
+  }
+
+  // Stage 1 (with the displacement check of stage 2); returns the largest squared
+  // displacement since the last rebuild. The step before has usually packed the grains
+  // already (finish_step): then the two buffers swap.
+  static double pack(World& w) {
+    if (w.next_pack_step == w.step && w.next_pack_dt == w.dt && w.hot_next.size() == w.n_grains()) {
+      std::swap(w.hot, w.hot_next);
+      w.next_pack_step = -1;
+      return w.next_pack_d2;
+    }
+    const auto pk = packer(w, w.hot.data());
+    return parallel_reduce(w.n_grains(), 0.0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+      return pack_range(pk, a, e);
+    }, [](double x, double y) { return y > x ? y : x; });
   }
 
   // Stage 3 for grain pairs and grain-wall pairs, in one parallel region (the grain-wall
@@ -461,17 +482,17 @@ struct Stepper {
     wall_loads(w);
   }
 
-  // Stages 6-7: kick and drift; accelerations are kept for the next estimate (eq. 2.20).
-  static void integrate(World& w, int& bad) {
+  // The body of stages 6-7 for grain k: kick and drift; the accelerations are kept for the
+  // next estimate (eq. 2.20). Returns 1 if the grain's state is not finite.
+  static auto kick_drift(World& w) {
     Grains& g = w.g;
-    const std::size_t n = g.size();
     const double dt = w.dt;
     const double *fx = g.fx.data(), *fy = g.fy.data(), *tq = g.torque.data();
     const double *imx = g.inv_mx.data(), *imy = g.inv_my.data(), *ii = g.inv_i.data();
     double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
     double *x = g.x.data(), *y = g.y.data(), *th = g.theta.data(), *rot = g.rot_accum.data();
     double *wax = w.ax.data(), *way = w.ay.data(), *wal = w.alpha.data();
-    const int flag = parallel_any_simd(n, [=](std::size_t k) __attribute__((always_inline)) {
+    return [=](std::size_t k) __attribute__((always_inline)) {
       const double ax = fx[k] * imx[k], ay = fy[k] * imy[k], al = tq[k] * ii[k];
       vx[k] += ax * dt; vy[k] += ay * dt; om[k] += al * dt;
       x[k] += vx[k] * dt; y[k] += vy[k] * dt;
@@ -479,28 +500,99 @@ struct Stepper {
       th[k] += dth; rot[k] += dth;
       wax[k] = ax; way[k] = ay; wal[k] = al;
       return int(!std::isfinite(x[k] + y[k] + om[k]));
-    });
-    bad |= flag;
+    };
+  }
+
+  // Stages 6-7 and stage 1 of the next step, grain block by grain block (a block stays in
+  // cache from one to the other), with stage 4 first in each block if Gather (a model
+  // without rolling resistance, on a step nobody observes). The next step's records go to
+  // World::hot_next: World::hot still holds what this step's contact stage read (pair_state).
+  // Each grain gets the operations of the stages in turn, so the bits do not change.
+  struct Finished {
+    int bad = 0;
+    double d2 = 0.0;
+  };
+  template <bool Gather>
+  static void finish_step(World& w, int& bad) {
+    static_assert(!(Gather && Model::Rolling::active), "stage 5 comes between stages 4 and 6");
+    const std::size_t n = w.n_grains();
+    if (w.hot_next.size() != n) w.hot_next.resize(n);
+    auto sums = grain_sums(w);
+    const auto kick = kick_drift(w);
+    const auto pk = packer(w, w.hot_next.data());
+    const Finished r = parallel_reduce(n, Finished{}, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+      constexpr std::size_t block = 256;
+      auto s = sums;
+      auto kd = kick;
+      Finished out;
+      for (std::size_t b0 = a; b0 < e;) {
+        const std::size_t b1 = std::min(b0 + block, e);
+        if constexpr (Gather)
+          for (std::size_t k = b0; k < b1; ++k) s(k);
+        int f = 0;
+        // plain arithmetic on arrays indexed by k: `omp simd` lets the compiler vectorise it,
+        // which it cannot prove safe itself for so many arrays (each lane does the IEEE
+        // operations of a lone grain: no FMA, CMakeLists.txt)
+#pragma omp simd reduction(| : f)
+        for (std::size_t k = b0; k < b1; ++k) f |= kd(k);
+        out.bad |= f;
+        const double d2 = pack_range(pk, b0, b1);
+        out.d2 = d2 > out.d2 ? d2 : out.d2;
+        b0 = b1;
+      }
+      return out;
+    }, [](Finished x, Finished y) { return Finished{x.bad | y.bad, y.d2 > x.d2 ? y.d2 : x.d2}; });
+    if constexpr (Gather) wall_loads(w);
+    bad |= r.bad;
+    w.next_pack_step = w.step + 1;
+    w.next_pack_dt = w.dt;
+    w.next_pack_d2 = r.d2;
+  }
+
+  // Stages 1-3: pack, neighbours, contacts.
+  static void contact_stage(World& w, StepFlags& f) {
+    // the packed grains do not depend on the pair lists: a rebuild needs no second pack
+    if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
+    contacts(w, f.overlap_too_large);
+    w.pairs_evaluated = true;
   }
 
   // Forces at the current positions (stages 1-5), without advancing time. sweep = false runs
   // stages 4 and 5 of a rolling model in turn (gather_and_roll; the unit test compares them).
   static StepFlags forces(World& w, bool sweep = true) {
     StepFlags f;
-    // the packed grains do not depend on the pair lists: a rebuild needs no second pack
-    if (needs_rebuild(w, pack(w))) rebuild_pairs(w);
-    contacts(w, f.overlap_too_large);
-    w.pairs_evaluated = true;
+    contact_stage(w, f);
     if constexpr (Model::Rolling::active) gather_and_roll(w, sweep);
     else gather(w);
     return f;
   }
 
+  // One step. `observe(w)` is called at t_k if `observed` (a caller that samples only some
+  // steps says which); on the other steps a model without rolling resistance runs stages 4,
+  // 6 and 7 in one pass (finish_step). Either way the same bits.
   template <class Observer>
-  static StepFlags step(World& w, Observer&& observe) {
-    StepFlags f = forces(w);
-    observe(w);
-    integrate(w, f.not_finite);
+  static StepFlags step(World& w, Observer&& observe, bool observed = true) {
+    StepFlags f;
+    contact_stage(w, f);
+    if constexpr (!Model::Rolling::active) {
+      if (!observed) {
+        finish_step<true>(w, f.not_finite);
+        return advance_clock(w, f);
+      }
+      gather(w);
+    } else {
+      gather_and_roll(w);
+    }
+    if (observed) observe(w);
+    finish_step<false>(w, f.not_finite);
+    return advance_clock(w, f);
+  }
+  // A step nobody observes.
+  static StepFlags step(World& w) {
+    return step(w, [](const World&) {}, false);
+  }
+
+  static StepFlags advance_clock(World& w, StepFlags f) {
     move_walls(w.walls, w.t, w.dt);
     w.t += w.dt;
     ++w.step;

@@ -4,6 +4,7 @@
 // stay within their bounds. ThreadShares is fed made-up timings here, so these checks do not
 // depend on the machine; the loops themselves run on two threads with real timings.
 #include "core/parallel.hpp"
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <vector>
 
@@ -101,7 +102,11 @@ BOOST_AUTO_TEST_CASE(loops_visit_every_index_once_on_two_threads) {
     for (int v : seen_then) wrong += v != 1;
     BOOST_TEST(wrong == 0u);
     std::fill(seen.begin(), seen.end(), 0);
-    const double largest = parallel_max(n, [=](std::size_t k) { ++sp[k]; return double(k % 977); });
+    const double largest = parallel_reduce(n, 0.0, [=](std::size_t a, std::size_t e) {
+      double m = 0.0;
+      for (std::size_t k = a; k < e; ++k) { ++sp[k]; m = std::max(m, double(k % 977)); }
+      return m;
+    }, [](double x, double y) { return std::max(x, y); });
     BOOST_TEST(largest == 976.0);
     wrong = 0;
     for (int v : seen) wrong += v != 1;
@@ -138,7 +143,9 @@ BOOST_AUTO_TEST_CASE(loops_on_more_threads_than_timed_still_visit_every_index_on
     ++tp[k];
     return 0;
   });
-  const double largest = parallel_max(n, [=](std::size_t k) { return double(k); });
+  const double largest = parallel_reduce(n, 0.0, [](std::size_t a, std::size_t e) {
+    return e > a ? double(e - 1) : 0.0;
+  }, [](double x, double y) { return std::max(x, y); });
   parallel_phases(n, 2, [=](std::size_t a, std::size_t e, int phase) {
     for (std::size_t k = a; k < e; ++k) {
 #pragma omp atomic
