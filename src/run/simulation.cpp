@@ -183,7 +183,6 @@ void Simulation::load_checkpoint(h5::File& f) {
   g.rot_accum = f.read_doubles(c + "/rot_accum");
   w.ax = f.read_doubles(c + "/ax"); w.ay = f.read_doubles(c + "/ay"); w.alpha = f.read_doubles(c + "/alpha");
   w.x_ref = f.read_doubles(c + "/x_ref"); w.y_ref = f.read_doubles(c + "/y_ref");
-  w.grains_changed();
   w.body_ax = f.read_doubles(c + "/body_ax"); w.body_ay = f.read_doubles(c + "/body_ay");
   auto pi = f.read_ints(c + "/pair_i"), pj = f.read_ints(c + "/pair_j");
   w.pairs.clear();

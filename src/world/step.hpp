@@ -11,14 +11,12 @@
 //                  stages 4 and 5 then run as one sweep along the grains (gather_and_roll),
 //                  term for term the sums of the stages in turn
 //   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
-//   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18), and stage 1 of step k + 1 for the
-//                  same grains while they are in cache (into World::hot_next, which the next
-//                  step takes instead of packing again)
+//   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
 //   8 walls        prescribed and servo motions to t_{k+1}
 // The observer is called after stage 5, when positions, forces and v_k belong to time t_k. On
 // a step nobody observes, a model without rolling resistance runs stages 4, 6 and 7 as one
-// pass along the grains (finish_step): the grain arrays go through the cache once a step
-// instead of three times, and the step has two parallel regions instead of four.
+// pass along the grains (finish_step): a grain's forces are still in cache when it moves, and
+// the step has three parallel regions instead of four.
 #pragma once
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
@@ -127,14 +125,8 @@ struct Stepper {
   }
 
   // Stage 1 (with the displacement check of stage 2); returns the largest squared
-  // displacement since the last rebuild. The step before has usually packed the grains
-  // already (finish_step): then the two buffers swap.
+  // displacement since the last rebuild.
   static double pack(World& w) {
-    if (w.next_pack_step == w.step && w.next_pack_dt == w.dt && w.hot_next.size() == w.n_grains()) {
-      std::swap(w.hot, w.hot_next);
-      w.next_pack_step = -1;
-      return w.next_pack_d2;
-    }
     const auto pk = packer(w, w.hot.data());
     return parallel_reduce(w.n_grains(), 0.0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       return pack_range(pk, a, e);
@@ -503,50 +495,36 @@ struct Stepper {
     };
   }
 
-  // Stages 6-7 and stage 1 of the next step, grain block by grain block (a block stays in
-  // cache from one to the other), with stage 4 first in each block if Gather (a model
-  // without rolling resistance, on a step nobody observes). The next step's records go to
-  // World::hot_next: World::hot still holds what this step's contact stage read (pair_state).
-  // Each grain gets the operations of the stages in turn, so the bits do not change.
-  struct Finished {
-    int bad = 0;
-    double d2 = 0.0;
-  };
+  // Stages 6-7, with stage 4 first, grain block by grain block, if Gather (a model without
+  // rolling resistance, on a step nobody observes): a block's forces are still in cache when
+  // it moves. Each grain gets the operations of the stages in turn: the same bits.
+  // (Packing the next step's grains in the same pass, into a second buffer so that
+  // World::pair_state still sees this step's, was 14 % faster at N 18000 but 9 % slower at
+  // 72000, where the second buffer no longer fits in the cache; not kept.)
   template <bool Gather>
   static void finish_step(World& w, int& bad) {
     static_assert(!(Gather && Model::Rolling::active), "stage 5 comes between stages 4 and 6");
-    const std::size_t n = w.n_grains();
-    if (w.hot_next.size() != n) w.hot_next.resize(n);
     auto sums = grain_sums(w);
     const auto kick = kick_drift(w);
-    const auto pk = packer(w, w.hot_next.data());
-    const Finished r = parallel_reduce(n, Finished{}, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+    bad |= parallel_reduce(w.n_grains(), 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       constexpr std::size_t block = 256;
       auto s = sums;
       auto kd = kick;
-      Finished out;
+      int f = 0;
       for (std::size_t b0 = a; b0 < e;) {
-        const std::size_t b1 = std::min(b0 + block, e);
+        const std::size_t b1 = Gather ? std::min(b0 + block, e) : e;
         if constexpr (Gather)
           for (std::size_t k = b0; k < b1; ++k) s(k);
-        int f = 0;
         // plain arithmetic on arrays indexed by k: `omp simd` lets the compiler vectorise it,
         // which it cannot prove safe itself for so many arrays (each lane does the IEEE
         // operations of a lone grain: no FMA, CMakeLists.txt)
 #pragma omp simd reduction(| : f)
         for (std::size_t k = b0; k < b1; ++k) f |= kd(k);
-        out.bad |= f;
-        const double d2 = pack_range(pk, b0, b1);
-        out.d2 = d2 > out.d2 ? d2 : out.d2;
         b0 = b1;
       }
-      return out;
-    }, [](Finished x, Finished y) { return Finished{x.bad | y.bad, y.d2 > x.d2 ? y.d2 : x.d2}; });
+      return f;
+    }, [](int x, int y) { return x | y; });
     if constexpr (Gather) wall_loads(w);
-    bad |= r.bad;
-    w.next_pack_step = w.step + 1;
-    w.next_pack_dt = w.dt;
-    w.next_pack_d2 = r.d2;
   }
 
   // Stages 1-3: pack, neighbours, contacts.

@@ -100,14 +100,6 @@ struct World {
   std::vector<double> body_ax, body_ay;   // per-grain body acceleration; empty: no body force
   std::vector<double> ax, ay, alpha;      // accelerations of the last step (thesis eq. 2.20)
   std::vector<HotGrain> hot;              // packed copy for the pair loop, rewritten each step
-  // The next step's packed copy, written by the kick-drift stage while the grains are in
-  // cache (Stepper::finish_step); the next step swaps it in instead of packing again, if it
-  // is that step (next_pack_step) with the same dt. Code that changes a grain's position,
-  // radius, velocity or acceleration between steps calls grains_changed().
-  std::vector<HotGrain> hot_next;
-  long long next_pack_step = -1;
-  double next_pack_dt = 0.0, next_pack_d2 = 0.0;  // its dt, its largest squared displacement
-  void grains_changed() { next_pack_step = -1; }
   std::vector<RollGrain> roll;           // what the rolling pass reads of a grain (stage 4 writes it)
   std::vector<Wall> walls;
 

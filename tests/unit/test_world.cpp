@@ -115,10 +115,9 @@ BOOST_AUTO_TEST_CASE(same_input_same_bits_on_one_and_two_threads) {
 }
 
 // A step nobody observes runs, for a model without rolling resistance, stages 4, 6 and 7 in
-// one pass along the grains; every step packs the grains for the next one as it moves them
-// (Stepper::finish_step). Steps observed one by one, each packing its grains itself
-// (grains_changed drops the pack made ahead), and steps observed one in seven give the same bits, on one and on two threads, for the plain and the thesis model; what the observer
-// sees on the steps it is called is the same too.
+// one pass along the grains (Stepper::finish_step). Steps observed one by one and steps
+// observed one in seven give the same bits, on one and on two threads, for the plain and the
+// thesis model; what the observer sees on the steps it is called is the same too.
 BOOST_AUTO_TEST_CASE(unobserved_steps_give_the_bits_of_observed_ones) {
   const int saved = omp_get_max_threads();
   for (bool rolling : {false, true}) {
@@ -133,14 +132,12 @@ BOOST_AUTO_TEST_CASE(unobserved_steps_give_the_bits_of_observed_ones) {
         using S = Stepper<decltype(model)>;
         for (long long k = 0; k < 1500; ++k) {
           const bool due = k % 7 == 0;
-          a.grains_changed();
           S::step(a, [&](const World& w) { if (due) seen_a.push_back(w.g.fx[17] + w.g.torque[4000 - 17]); });
           S::step(b, [&](const World& w) { seen_b.push_back(w.g.fx[17] + w.g.torque[4000 - 17]); }, due);
         }
       });
       BOOST_TEST(a.count_contacts() > 1000u);
       BOOST_TEST(a.rebuilds > 1);
-      BOOST_TEST(b.next_pack_step == b.step);  // the last step packed ahead
       BOOST_TEST(seen_b.size() == std::size_t(1500 / 7 + 1));
       BOOST_TEST(same_bits(seen_a, seen_b));
       check_same_state(a, b);
