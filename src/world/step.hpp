@@ -14,9 +14,9 @@
 //   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
 //   8 walls        prescribed and servo motions to t_{k+1}
 // The observer is called after stage 5, when positions, forces and v_k belong to time t_k. On
-// a step nobody observes, a model without rolling resistance runs stages 4, 6 and 7 as one
-// pass along the grains (finish_step): a grain's forces are still in cache when it moves, and
-// the step has three parallel regions instead of four.
+// a step nobody observes, stages 6 and 7 run in the pass of stage 4 (finish_step) or of the
+// sweep of stages 4 and 5 (gather_and_roll), block by block: a grain's forces are still in
+// cache when it moves, and the step has three parallel regions instead of four.
 #pragma once
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
@@ -434,11 +434,15 @@ struct Stepper {
     const int threads = parallel_worth(n) ? omp_get_max_threads() : 1;
     return std::size_t(w.by_grain.reach) + 1 <= ThreadShares::min_items(n, threads);
   }
-  static void gather_and_roll(World& w, bool sweep = true) {
+  // Kick (true: a step nobody observes): stages 6-7 in the same sweep, each block of grains
+  // once its torques are complete, and `bad` is set if a state is not finite.
+  template <bool Kick = false>
+  static void gather_and_roll(World& w, bool sweep = true, int* bad = nullptr) {
     const std::size_t n = w.n_grains();
     auto sums = grain_sums(w);
     auto torques = pair_torques(w);
     auto roll_sums = add_rolling(w);
+    const auto kick = kick_drift(w);
     const std::uint32_t* row = w.by_grain.row.data();
     const std::size_t reach = std::size_t(w.by_grain.reach);
     if (!sweep || !sweeps(w)) {
@@ -449,11 +453,26 @@ struct Stepper {
       }, np);
       parallel_for(n, roll_sums);
       wall_loads(w);
+      if constexpr (Kick) finish_step<false>(w, *bad);
       return;
     }
     constexpr std::size_t block = 256;
-    parallel_phases(n, 3, [=](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
+    int not_finite = 0;
+    parallel_phases(n, 3, [=, &not_finite](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
       const std::size_t head = std::min(a + reach, e);
+      auto kd = kick;
+      // stages 6-7 for grains [k0, k1), whose torques are complete
+      auto move = [&](std::size_t k0, std::size_t k1) __attribute__((always_inline)) {
+        if constexpr (Kick) {
+          int f = 0;
+#pragma omp simd reduction(| : f)
+          for (std::size_t k = k0; k < k1; ++k) f |= kd(k);
+          if (f) {
+#pragma omp atomic update
+            not_finite |= f;
+          }
+        }
+      };
       if (phase == 0) {
         for (std::size_t k = a; k < head; ++k) sums(k);
       } else if (phase == 1) {
@@ -465,13 +484,18 @@ struct Stepper {
           const std::size_t p1 = g == e ? e : g - reach;
           torques(row[p], row[p1]);
           p = p1;
+          const std::size_t s0 = s;
           for (; s < p; ++s) roll_sums(s);
+          // the sums ahead read only grains not yet moved (k >= g > s)
+          move(s0, s);
         }
       } else {
         for (std::size_t k = a; k < head; ++k) roll_sums(k);
+        move(a, head);
       }
     });
     wall_loads(w);
+    if constexpr (Kick) *bad |= not_finite;
   }
 
   // The body of stages 6-7 for grain k: kick and drift; the accelerations are kept for the
@@ -546,8 +570,8 @@ struct Stepper {
   }
 
   // One step. `observe(w)` is called at t_k if `observed` (a caller that samples only some
-  // steps says which); on the other steps a model without rolling resistance runs stages 4,
-  // 6 and 7 in one pass (finish_step). Either way the same bits.
+  // steps says which); on the other steps stages 6 and 7 run in the pass of stage 4
+  // (finish_step) or of stages 4 and 5 (gather_and_roll). Either way the same bits.
   template <class Observer>
   static StepFlags step(World& w, Observer&& observe, bool observed = true) {
     StepFlags f;
@@ -559,6 +583,10 @@ struct Stepper {
       }
       gather(w);
     } else {
+      if (!observed) {
+        gather_and_roll<true>(w, true, &f.not_finite);
+        return advance_clock(w, f);
+      }
       gather_and_roll(w);
     }
     if (observed) observe(w);
