@@ -609,7 +609,7 @@ RatioRun run_ratio(Scene s, NeighbourKind method, long long steps) {
   with_model(o.w, [&](auto model) {
     using S = Stepper<decltype(model)>;
     for (long long k = 0; k < steps; ++k) {
-      const StepFlags f = S::step(o.w, [](const World&) {});
+      const StepFlags f = S::step(o.w);
       o.flags |= f.overlap_too_large | f.not_finite;
     }
   });

@@ -175,7 +175,6 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
     while (!settled) {
       const bool due = w.step % check_every == 0;
       const StepFlags f = S::step(w, [&](const World& ww) {
-        if (!due) return;
         bool ok = true;
         for (int k = 0; k < 4; ++k) {
           last_sig[k] = wall_stress(ww.walls[k], ww.walls);
@@ -184,7 +183,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
         if (!ok) { last_unb = std::numeric_limits<double>::infinity(); return; }
         last_unb = measure::unbalanced_force_ratio_loaded(ww.g, ww.contact_records(true));
         if (last_unb < spec.unbalanced_tolerance) settled = true;
-      });
+      }, due);
       check_flags(f, "consolidation");
       if (!settled && w.t >= spec.max_consolidation_time)
         throw InputError(fmt::format(
