@@ -121,21 +121,32 @@ inline R shared_ranges(ThreadShares& shares, std::size_t n, R result, Range&& ra
 
 }  // namespace detail
 
-// Each thread calls its own copy of the body (see above). `shares` is one per call site and
-// calling thread: a static thread_local of the instantiation for that body type.
-template <class Body>
-inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
+// range(begin, end) on each thread's own range of [0, n) (a copy of `range` per thread),
+// the results combined with `join`, which must be exact in any order (OR, max); on one
+// thread join(init, range(0, n)). For loops whose body wants its whole range at once (blocks
+// of simd_width grains, or stages fused block by block). `shares` is one per call site and
+// calling thread: a static thread_local of the instantiation for that range type.
+template <class R, class Range, class Join>
+inline R parallel_reduce(std::size_t n, R init, Range&& range, Join&& join, std::size_t work = 0) {
   if (parallel_worth(work ? work : n)) {
     static thread_local ThreadShares shares;
-    detail::shared_ranges(shares, n, 0, [&](std::size_t a, std::size_t e) {
-      auto b = body;
-      for (std::size_t k = a; k < e; ++k) b(k);
-      return 0;
-    }, [](int x, int) { return x; });
-  } else {
-    auto b = body;
-    for (std::size_t k = 0; k < n; ++k) b(k);
+    return detail::shared_ranges(shares, n, init, [&](std::size_t a, std::size_t e) {
+      auto r = range;
+      return r(a, e);
+    }, join);
   }
+  auto r = range;
+  return join(init, r(std::size_t(0), n));
+}
+
+// body(k) for every k in [0, n), each thread on its own copy of the body (see above).
+template <class Body>
+inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
+  parallel_reduce(n, 0, [&body](std::size_t a, std::size_t e) {
+    auto b = body;
+    for (std::size_t k = a; k < e; ++k) b(k);
+    return 0;
+  }, [](int x, int) { return x; }, work);
 }
 
 namespace detail {
@@ -172,23 +183,6 @@ inline int parallel_any_then(std::size_t n, Body&& body, std::size_t m, Then&& t
 template <class Body>
 inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
   return parallel_any_then(n, body, 0, [](std::size_t) { return 0; }, work);
-}
-
-// range(begin, end) on each thread's own range of [0, n) (a copy of `range` per thread),
-// the results combined with `join`, which must be exact in any order (OR, max); on one
-// thread join(init, range(0, n)). For loops whose body wants its whole range at once (blocks
-// of simd_width grains, or stages fused block by block).
-template <class R, class Range, class Join>
-inline R parallel_reduce(std::size_t n, R init, Range&& range, Join&& join, std::size_t work = 0) {
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, init, [&](std::size_t a, std::size_t e) {
-      auto r = range;
-      return r(a, e);
-    }, join);
-  }
-  auto r = range;
-  return join(init, r(std::size_t(0), n));
 }
 
 // Splits [0, n) into one contiguous range per thread, in thread order (in proportion to the

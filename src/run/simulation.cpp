@@ -356,6 +356,13 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   const long long snap_every = scene_.output.snapshot_every > 0
                                    ? std::max(1LL, (long long)std::llround(scene_.output.snapshot_every / w.dt)) : 0;
   const long long step0 = w.step;
+  // what the observer does at step k; the step is told beforehand (the steps it skips run fused)
+  auto snapshot_due = [&](long long k) { return out_ && ((snap_every && k >= next_snapshot_step_) || snapshots_ == 0); };
+  auto observed = [&](long long k) {
+    bool due = hook || !energy0_set_ || snapshot_due(k);
+    for (const auto& p : probes_) due = due || k >= p.next_step;
+    return due;
+  };
   auto observer = [&](const World& ww) {
     if (!energy0_set_) {
       energy0_ = ww.kinetic_energy() + ww.elastic_energy() + ww.potential_energy();
@@ -367,7 +374,7 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
         if (out_) out_->series_append("/series/" + p.spec.name, row_.data());
         p.next_step = ww.step + p.every_steps;
       }
-    if (out_ && ((snap_every && ww.step >= next_snapshot_step_) || (snapshots_ == 0))) {
+    if (snapshot_due(ww.step)) {
       write_snapshot();
       next_snapshot_step_ = ww.step + (snap_every ? snap_every : (1LL << 62));
     }
@@ -382,10 +389,7 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
       if (!opt_.quiet) fmt::print(stderr, "stage {} '{}' at t = {:.6g} s\n", stage_ + 1, st.name, w.t);
     }
     while (!stage_done(st)) {
-      // the observer's conditions, known before the step: the steps it skips run fused
-      bool due = hook || !energy0_set_ || (out_ && ((snap_every && w.step >= next_snapshot_step_) || snapshots_ == 0));
-      for (const auto& p : probes_) due = due || w.step >= p.next_step;
-      const StepFlags fl = S::step(w, observer, due);
+      const StepFlags fl = S::step(w, observer, observed(w.step));
       if (fl.overlap_too_large || fl.not_finite) fail_unstable(fl.overlap_too_large, fl.not_finite);
       if (next_checkpoint_step_ > 0 && w.step % next_checkpoint_step_ == 0) write_checkpoint();
       if (stop_requested() || w.step == opt_.stop_at_step) {

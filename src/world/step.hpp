@@ -82,10 +82,11 @@ template <class Model>
 struct Stepper {
   // The body of stage 1 for grains k .. k + W - 1 (W = 1 for T = double, simd_width for
   // vdouble): position, radius and the velocity estimate v_k = v_{k-1/2} + a_{k-1} dt/2
-  // (eq. 2.20) into the records at `dest` (a transpose for vdouble); returns their largest
-  // squared displacement since the last rebuild (the check of stage 2).
-  static auto packer(World& w, HotGrain* dest) {
+  // (eq. 2.20) into their records in World::hot (a transpose for vdouble); returns their
+  // largest squared displacement since the last rebuild (the check of stage 2).
+  static auto packer(World& w) {
     const Grains& g = w.g;
+    HotGrain* dest = w.hot.data();
     const double h = 0.5 * w.dt;
     const double *x = g.x.data(), *y = g.y.data(), *r = g.r.data();
     const double *vx = g.vx.data(), *vy = g.vy.data(), *om = g.omega.data();
@@ -127,7 +128,7 @@ struct Stepper {
   // Stage 1 (with the displacement check of stage 2); returns the largest squared
   // displacement since the last rebuild.
   static double pack(World& w) {
-    const auto pk = packer(w, w.hot.data());
+    const auto pk = packer(w);
     return parallel_reduce(w.n_grains(), 0.0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       return pack_range(pk, a, e);
     }, [](double x, double y) { return y > x ? y : x; });
@@ -528,7 +529,10 @@ struct Stepper {
   template <bool Gather>
   static void finish_step(World& w, int& bad) {
     static_assert(!(Gather && Model::Rolling::active), "stage 5 comes between stages 4 and 6");
-    auto sums = grain_sums(w);
+    auto sums = [&w] {
+      if constexpr (Gather) return grain_sums(w);
+      else return [](std::size_t) {};
+    }();
     const auto kick = kick_drift(w);
     bad |= parallel_reduce(w.n_grains(), 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       constexpr std::size_t block = 256;
@@ -559,13 +563,18 @@ struct Stepper {
     w.pairs_evaluated = true;
   }
 
-  // Forces at the current positions (stages 1-5), without advancing time. sweep = false runs
-  // stages 4 and 5 of a rolling model in turn (gather_and_roll; the unit test compares them).
+  // Stages 4-5 (stage 5 only with rolling resistance). sweep = false runs stages 4 and 5 of a
+  // rolling model in turn (gather_and_roll; the unit test compares them).
+  static void grain_loads(World& w, bool sweep = true) {
+    if constexpr (Model::Rolling::active) gather_and_roll(w, sweep);
+    else gather(w);
+  }
+
+  // Forces at the current positions (stages 1-5), without advancing time.
   static StepFlags forces(World& w, bool sweep = true) {
     StepFlags f;
     contact_stage(w, f);
-    if constexpr (Model::Rolling::active) gather_and_roll(w, sweep);
-    else gather(w);
+    grain_loads(w, sweep);
     return f;
   }
 
@@ -576,33 +585,23 @@ struct Stepper {
   static StepFlags step(World& w, Observer&& observe, bool observed = true) {
     StepFlags f;
     contact_stage(w, f);
-    if constexpr (!Model::Rolling::active) {
-      if (!observed) {
-        finish_step<true>(w, f.not_finite);
-        return advance_clock(w, f);
-      }
-      gather(w);
+    if (observed) {
+      grain_loads(w);
+      observe(w);
+      finish_step<false>(w, f.not_finite);
+    } else if constexpr (Model::Rolling::active) {
+      gather_and_roll<true>(w, true, &f.not_finite);
     } else {
-      if (!observed) {
-        gather_and_roll<true>(w, true, &f.not_finite);
-        return advance_clock(w, f);
-      }
-      gather_and_roll(w);
+      finish_step<true>(w, f.not_finite);
     }
-    if (observed) observe(w);
-    finish_step<false>(w, f.not_finite);
-    return advance_clock(w, f);
-  }
-  // A step nobody observes.
-  static StepFlags step(World& w) {
-    return step(w, [](const World&) {}, false);
-  }
-
-  static StepFlags advance_clock(World& w, StepFlags f) {
     move_walls(w.walls, w.t, w.dt);
     w.t += w.dt;
     ++w.step;
     return f;
+  }
+  // A step nobody observes.
+  static StepFlags step(World& w) {
+    return step(w, [](const World&) {}, false);
   }
 };
 
