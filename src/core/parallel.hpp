@@ -1,4 +1,4 @@
-// Parallel loops that cost nothing for small scenes. A `#pragma omp parallel for if(...)`
+// Parallel stages that cost nothing for small scenes. A `#pragma omp parallel for if(...)`
 // still enters the OpenMP runtime (about a microsecond per loop), which a scene of one or
 // two grains would pay several times a step; here a short loop is a plain loop.
 // Each index writes only its own slots, so the result does not depend on the thread count.
@@ -14,10 +14,10 @@
 // (2026-12-13, bench N 18000 plain, two threads bound to vCPUs {0},{1} and then {1},{0}: the
 // thread on vCPU 1 took 92 us for its half of the gather, the one on vCPU 0 50 us, whichever
 // thread sat where; two separate one-thread processes ran at full speed side by side). With
-// equal ranges every loop waits for the slower vCPU; so each loop (each call site, that is
-// each body type, and each calling thread) gives thread t a contiguous range in proportion to
-// its speed on that loop in the earlier calls. Which thread computes an index never changes a
-// result: each index writes only its own slots, and OR and max are exact in any order.
+// equal ranges every stage waits for the slower vCPU; so thread t gets a contiguous range of
+// grains in proportion to its speed over the stages of the earlier steps (TeamRanges), the
+// same range in every stage of a step. Which thread computes an index never changes a result:
+// each index writes only its own slots, and OR and max are exact in any order.
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -88,132 +88,96 @@ class ThreadShares {
   int nt_ = 0;
 };
 
-namespace detail {
+// One split of [0, n) grains that every parallel stage of a step uses, so that a thread
+// packs, computes the pairs of (by their first grain), gathers and moves the same grains in
+// every stage and every step: their data stays in the caches of the core that last wrote it.
+// On the machine this was written on the two vCPUs are far apart (2026-12-14, a cache line
+// passed between two pinned threads: 250 ns one way, against some 10 ns for an L3 hit; each
+// vCPU has its own L3), and with a split per loop every step moved the lines between the
+// split points of different loops from one core to the other. The split follows the threads'
+// speeds over all the stages of the earlier steps (ThreadShares).
+class TeamRanges {
+ public:
+  // The split for the next stages: called between steps, outside any parallel region.
+  void plan(std::size_t n) {
+    nt_ = parallel_worth(n) ? std::min(omp_get_max_threads(), ThreadShares::max_threads) : 1;
+    for (int t = 0; t <= nt_; ++t) bound_[t] = shares_.bound(n, t, nt_);
+  }
+  int threads() const { return nt_; }
+  std::size_t begin(int t) const { return bound_[t]; }
+  std::size_t end(int t) const { return bound_[t + 1]; }
+  std::size_t shortest() const {
+    std::size_t m = end(0) - begin(0);
+    for (int t = 1; t < nt_; ++t) m = std::min(m, end(t) - begin(t));
+    return m;
+  }
+  // thread t's time in a stage (its own cache line)
+  void busy(int t, double seconds) { if (t < ThreadShares::max_threads) busy_[t].seconds += seconds; }
+  // After the stages of a step: the speeds they showed decide the next split.
+  void learn() {
+    if (nt_ < 2) return;
+    for (int t = 0; t < nt_; ++t) {
+      shares_.measured(t, end(t) - begin(t), busy_[t].seconds);
+      busy_[t].seconds = 0.0;
+    }
+    shares_.update(nt_);
+  }
 
-// No second loop (shared_ranges).
-struct NoThen {
-  template <class R>
-  R operator()(R none, int, int) const { return none; }
+ private:
+  struct alignas(64) Busy { double seconds = 0.0; };
+  ThreadShares shares_;
+  std::size_t bound_[ThreadShares::max_threads + 1] = {};
+  Busy busy_[ThreadShares::max_threads];
+  int nt_ = 1;
 };
 
-// One parallel region over [0, n): each thread calls range(begin, end) on its own range of
-// `shares`, then then(result, t, nt) (a short second loop, not timed), and its result is
-// combined into `result` with `join`, which must be exact in any order (OR, max).
-template <class R, class Range, class Join, class Then = NoThen>
-inline R shared_ranges(ThreadShares& shares, std::size_t n, R result, Range&& range, Join&& join,
-                       Then&& then = Then{}) {
-  int team = 1;
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    if (t == 0) team = nt;
-    const std::size_t a = shares.bound(n, t, nt), e = shares.bound(n, t + 1, nt);
-    const double t0 = omp_get_wtime();
-    const R mine = range(a, e);
-    shares.measured(t, e - a, omp_get_wtime() - t0);
-    const R part = join(mine, then(R{}, t, nt));
-#pragma omp critical(dem2d_shared_ranges_join)
-    result = join(result, part);
+// range(begin, end) on each range of `team` (a copy of `range` per thread), the results
+// combined with `join`, which must be exact in any order (OR, max). A team smaller than
+// planned (OMP_THREAD_LIMIT) takes the ranges in turn, so every range is done once.
+template <class R, class Range, class Join>
+inline R team_reduce(TeamRanges& team, R init, Range&& range, Join&& join) {
+  const int nt = team.threads();
+  if (nt < 2) {
+    auto r = range;
+    return join(init, r(team.begin(0), team.end(0)));
   }
-  shares.update(team);
+  R result = init;
+#pragma omp parallel num_threads(nt)
+  {
+    auto r = range;
+    const int t = omp_get_thread_num(), got = omp_get_num_threads();
+    const double t0 = omp_get_wtime();
+    R mine = init;
+    for (int u = t; u < nt; u += got) mine = join(mine, r(team.begin(u), team.end(u)));
+    team.busy(t, omp_get_wtime() - t0);
+#pragma omp critical(dem2d_team_join)
+    result = join(result, mine);
+  }
   return result;
 }
 
-}  // namespace detail
-
-// range(begin, end) on each thread's own range of [0, n) (a copy of `range` per thread),
-// the results combined with `join`, which must be exact in any order (OR, max); on one
-// thread join(init, range(0, n)). For loops whose body wants its whole range at once (blocks
-// of simd_width grains, or stages fused block by block). `shares` is one per call site and
-// calling thread: a static thread_local of the instantiation for that range type.
-template <class R, class Range, class Join>
-inline R parallel_reduce(std::size_t n, R init, Range&& range, Join&& join, std::size_t work = 0) {
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, init, [&](std::size_t a, std::size_t e) {
-      auto r = range;
-      return r(a, e);
-    }, join);
-  }
-  auto r = range;
-  return join(init, r(std::size_t(0), n));
-}
-
-// body(k) for every k in [0, n), each thread on its own copy of the body (see above).
+// body(begin, end, phase) on each range of `team` for phase 0, 1, ..., phases - 1: every
+// range ends a phase before any starts the next. One thread: the phases in order.
 template <class Body>
-inline void parallel_for(std::size_t n, Body&& body, std::size_t work = 0) {
-  parallel_reduce(n, 0, [&body](std::size_t a, std::size_t e) {
+inline void team_phases(TeamRanges& team, int phases, Body&& body) {
+  const int nt = team.threads();
+  if (nt < 2) {
     auto b = body;
-    for (std::size_t k = a; k < e; ++k) b(k);
-    return 0;
-  }, [](int x, int) { return x; }, work);
-}
-
-namespace detail {
-
-// The OR of body(k) over [a, e), on the calling thread's own copy of the body.
-template <class Body>
-inline int any_over(const Body& body, std::size_t a, std::size_t e) {
-  auto b = body;
-  int flag = 0;
-  for (std::size_t k = a; k < e; ++k) flag |= b(k);
-  return flag;
-}
-
-}  // namespace detail
-
-// parallel_any (below) over [0, n), then over [0, m) of a second body in the same region, split
-// evenly: a loop too short to pay for a region of its own (the grain-wall pairs after the
-// grain pairs). The result is the OR of all flags of both.
-template <class Body, class Then>
-inline int parallel_any_then(std::size_t n, Body&& body, std::size_t m, Then&& then, std::size_t work = 0) {
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares shares;
-    return detail::shared_ranges(shares, n, 0, [&](std::size_t a, std::size_t e) {
-      return detail::any_over(body, a, e);
-    }, [](int x, int y) { return x | y; }, [&](int, int t, int nt) {
-      return detail::any_over(then, m * std::size_t(t) / std::size_t(nt), m * std::size_t(t + 1) / std::size_t(nt));
-    });
+    for (int phase = 0; phase < phases; ++phase) b(team.begin(0), team.end(0), phase);
+    return;
   }
-  const int flag = detail::any_over(body, 0, n);  // the first loop first, as in the region
-  return flag | detail::any_over(then, 0, m);
-}
-
-// The same as parallel_for for a body that returns a flag; the result is the OR of all flags.
-template <class Body>
-inline int parallel_any(std::size_t n, Body&& body, std::size_t work = 0) {
-  return parallel_any_then(n, body, 0, [](std::size_t) { return 0; }, work);
-}
-
-// Splits [0, n) into one contiguous range per thread, in thread order (in proportion to the
-// threads' measured speeds, at least ThreadShares::min_items(n, threads) each), and calls
-// body(begin, end, phase) for phase 0, 1, ..., phases - 1: every thread ends a phase before
-// any thread starts the next. One thread: the phases in order over [0, n).
-template <class Body>
-inline void parallel_phases(std::size_t n, int phases, Body&& body, std::size_t work = 0) {
-  if (parallel_worth(work ? work : n)) {
-    static thread_local ThreadShares mine;
-    ThreadShares& shares = mine;  // the calling thread's, also inside the team
-    int team = 1;
-#pragma omp parallel
-    {
-      auto b = body;
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      if (t == 0) team = nt;
-      const std::size_t a = shares.bound(n, t, nt), e = shares.bound(n, t + 1, nt);
-      double busy = 0.0;
-      for (int phase = 0; phase < phases; ++phase) {
-        const double t0 = omp_get_wtime();
-        b(a, e, phase);
-        busy += omp_get_wtime() - t0;
+#pragma omp parallel num_threads(nt)
+  {
+    auto b = body;
+    const int t = omp_get_thread_num(), got = omp_get_num_threads();
+    double busy = 0.0;
+    for (int phase = 0; phase < phases; ++phase) {
+      const double t0 = omp_get_wtime();
+      for (int u = t; u < nt; u += got) b(team.begin(u), team.end(u), phase);
+      busy += omp_get_wtime() - t0;
 #pragma omp barrier
-      }
-      shares.measured(t, e - a, busy);
     }
-    shares.update(team);
-  } else {
-    auto b = body;
-    for (int phase = 0; phase < phases; ++phase) b(std::size_t(0), n, phase);
+    team.busy(t, busy);
   }
 }
 

@@ -129,13 +129,12 @@ struct Stepper {
   // displacement since the last rebuild.
   static double pack(World& w) {
     const auto pk = packer(w);
-    return parallel_reduce(w.n_grains(), 0.0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+    return team_reduce(w.team, 0.0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       return pack_range(pk, a, e);
     }, [](double x, double y) { return y > x ? y : x; });
   }
 
-  // Stage 3 for grain pairs and grain-wall pairs, in one parallel region (the grain-wall
-  // pairs, a few hundred, are split evenly after each thread's grain pairs).
+  // Stage 3 for grain pairs and grain-wall pairs, in one parallel region.
   static void contacts(World& w, int& bad) {
     // one material: every pair has the same parameters, so simd_width pairs share one set
     // and go through the laws together; several: one pair at a time, the same kernel
@@ -143,13 +142,13 @@ struct Stepper {
     else bad |= grain_pairs<false>(w);
   }
 
-  template <bool OneMaterial>
-  static int grain_pairs(World& w) {
-    const std::size_t np = w.pairs.size();
+  // The body of stage 3 for grain pairs p0 .. p0 + W - 1: W = 1 for T = double (one pair,
+  // any material) or simd_width for T = vdouble (the lanes share one material's parameters):
+  // one body for both, so a lane does exactly what a lone pair does. Returns the overlap flag.
+  static auto pair_body(World& w) {
     const double dt = w.dt, lim = w.max_overlap_fraction;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
     const HotGrain* hot = w.hot.data();
-    const ContactParams* table = w.pair_params.data();
     PairArrays& c = w.cg;
     // raw pointers: stores through them cannot alias the pointers themselves (no byte
     // stores here, see PairArrays::slip), so nothing is reloaded per pair
@@ -158,11 +157,7 @@ struct Stepper {
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
     PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
-    const std::int32_t* param = c.param.data();
-    // pairs p0 .. p0 + W - 1, W = 1 for T = double (one pair, any material) or simd_width for
-    // T = vdouble (the lanes share one material's parameters): one body for both, so a lane
-    // does exactly what a lone pair does
-    auto pairs_at = [=](auto tag, std::size_t p0, const ContactParams& prm) __attribute__((always_inline)) {
+    return [=](auto tag, std::size_t p0, const ContactParams& prm) __attribute__((always_inline)) {
       using T = decltype(tag);
       constexpr std::size_t W = sizeof(T) / sizeof(double);
       const double* ra[W]; const double* rb[W];
@@ -192,21 +187,42 @@ struct Stepper {
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
-    auto one = [=](std::size_t p) __attribute__((always_inline)) {
-      return pairs_at(0.0, p, table[OneMaterial ? 0 : param[p]]);
-    };
-    const std::size_t nw = w.wgrain.size();
-    auto walls = wall_pair(w);
-    if constexpr (!OneMaterial) return parallel_any_then(np, one, nw, walls);
-    constexpr std::size_t W = simd_width;
+  }
+
+  // Stage 3 for the grain pairs [p0, p1): with one material simd_width pairs at a time from
+  // a multiple of simd_width, the ones before and after alone. Returns the overlap flag.
+  template <bool OneMaterial>
+  static auto pair_range(World& w) {
+    const auto body = pair_body(w);
+    const ContactParams* table = w.pair_params.data();
+    const std::int32_t* param = w.cg.param.data();
     const ContactParams prm = table[0];
-    auto lanes = [=](std::size_t blk) __attribute__((always_inline)) {
-      return pairs_at(vdouble{}, blk * W, prm);
+    return [=](std::size_t p0, std::size_t p1) __attribute__((always_inline)) {
+      constexpr std::size_t W = simd_width;
+      int f = 0;
+      std::size_t p = p0;
+      if constexpr (OneMaterial) {
+        for (; p < p1 && p % W != 0; ++p) f |= body(0.0, p, prm);
+        for (; p + W <= p1; p += W) f |= body(vdouble{}, p, prm);
+      }
+      for (; p < p1; ++p) f |= body(0.0, p, table[OneMaterial ? 0 : param[p]]);
+      return f;
     };
-    const std::size_t blocks = np / W;
-    int flag = parallel_any_then(blocks, lanes, nw, walls, np);
-    for (std::size_t p = blocks * W; p < np; ++p) flag |= one(p);  // the last np % W pairs
-    return flag;
+  }
+
+  // Stage 3 on each thread's grains (World::team): the pairs whose first grain is one of
+  // them (the pair list is sorted by it), then their wall contacts.
+  template <bool OneMaterial>
+  static int grain_pairs(World& w) {
+    const auto pairs = pair_range<OneMaterial>(w);
+    const auto walls = wall_pair(w);
+    const std::uint32_t* row = w.by_grain.row.data();
+    const std::uint32_t* woff = w.wall_offset.data();
+    return team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+      int f = pairs(row[a], row[e]);
+      for (std::uint32_t q = woff[a]; q < woff[e]; ++q) f |= walls(q);
+      return f;
+    }, [](int x, int y) { return x | y; });
   }
 
   // The body of stage 3 for grain-wall pair p; returns the overlap flag.
@@ -256,8 +272,18 @@ struct Stepper {
   static_assert(sizeof(RollGrain) == 4 * sizeof(double) && offsetof(RollGrain, r) == 0,
                 "the rolling pass reads a RollGrain as four doubles");
   static void gather(World& w) {
-    parallel_for(w.n_grains(), grain_sums(w));
+    each_grain(w, grain_sums(w));
     wall_loads(w);
+  }
+
+  // body(k) for every grain k, on each thread's grains (World::team).
+  template <class Body>
+  static void each_grain(World& w, const Body& body) {
+    team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+      auto b = body;
+      for (std::size_t k = a; k < e; ++k) b(k);
+      return 0;
+    }, [](int x, int) { return x; });
   }
 
   // The body of stage 4 for grain k.
@@ -427,19 +453,16 @@ struct Stepper {
   // the pair torques `reach` grains behind it (the last ones read the next range's first
   // `reach` records, written in phase 0), the sums behind those; (2) the sums of its first
   // `reach` grains, whose pairs with the previous range are done once phase 1 is.
-  // The ranges follow the threads' speeds (core/parallel.hpp), each at least
-  // ThreadShares::min_items grains. If that is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
+  // The ranges are the threads' grains of the step (World::team, core/parallel.hpp). If one
+  // is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
   // other, as does sweep = false (the unit test that compares the two).
   static bool sweeps(const World& w) {
-    const std::size_t n = w.n_grains();
-    const int threads = parallel_worth(n) ? omp_get_max_threads() : 1;
-    return std::size_t(w.by_grain.reach) + 1 <= ThreadShares::min_items(n, threads);
+    return std::size_t(w.by_grain.reach) + 1 <= w.team.shortest();
   }
   // Kick (true: a step nobody observes): stages 6-7 in the same sweep, each block of grains
   // once its torques are complete, and `bad` is set if a state is not finite.
   template <bool Kick = false>
   static void gather_and_roll(World& w, bool sweep = true, int* bad = nullptr) {
-    const std::size_t n = w.n_grains();
     auto sums = grain_sums(w);
     auto torques = pair_torques(w);
     auto roll_sums = add_rolling(w);
@@ -447,19 +470,19 @@ struct Stepper {
     const std::uint32_t* row = w.by_grain.row.data();
     const std::size_t reach = std::size_t(w.by_grain.reach);
     if (!sweep || !sweeps(w)) {
-      const std::size_t np = w.pairs.size();
-      parallel_for(n, sums);
-      parallel_for((np + simd_width - 1) / simd_width, [=](std::size_t b) __attribute__((always_inline)) {
-        torques(b * simd_width, std::min(b * simd_width + simd_width, np));
-      }, np);
-      parallel_for(n, roll_sums);
+      each_grain(w, sums);
+      team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+        torques(row[a], row[e]);  // the pairs whose first grain is one of the thread's
+        return 0;
+      }, [](int x, int) { return x; });
+      each_grain(w, roll_sums);
       wall_loads(w);
       if constexpr (Kick) finish_step<false>(w, *bad);
       return;
     }
     constexpr std::size_t block = 256;
     int not_finite = 0;
-    parallel_phases(n, 3, [=, &not_finite](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
+    team_phases(w.team, 3, [=, &not_finite](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
       const std::size_t head = std::min(a + reach, e);
       auto kd = kick;
       // stages 6-7 for grains [k0, k1), whose torques are complete
@@ -534,7 +557,7 @@ struct Stepper {
       else return [](std::size_t) {};
     }();
     const auto kick = kick_drift(w);
-    bad |= parallel_reduce(w.n_grains(), 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+    bad |= team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       constexpr std::size_t block = 256;
       auto s = sums;
       auto kd = kick;
@@ -573,8 +596,10 @@ struct Stepper {
   // Forces at the current positions (stages 1-5), without advancing time.
   static StepFlags forces(World& w, bool sweep = true) {
     StepFlags f;
+    w.team.plan(w.n_grains());
     contact_stage(w, f);
     grain_loads(w, sweep);
+    w.team.learn();
     return f;
   }
 
@@ -584,6 +609,7 @@ struct Stepper {
   template <class Observer>
   static StepFlags step(World& w, Observer&& observe, bool observed = true) {
     StepFlags f;
+    w.team.plan(w.n_grains());
     contact_stage(w, f);
     if (observed) {
       grain_loads(w);
@@ -594,6 +620,7 @@ struct Stepper {
     } else {
       finish_step<true>(w, f.not_finite);
     }
+    w.team.learn();
     move_walls(w.walls, w.t, w.dt);
     w.t += w.dt;
     ++w.step;

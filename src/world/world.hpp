@@ -118,6 +118,7 @@ struct World {
   std::vector<Vec2> wall_a_ref, wall_b_ref;
   CellGrid grid;
   long long rebuilds = 0;
+  TeamRanges team;                // the threads' grains in every stage of a step (core/parallel.hpp)
 
   // clock and checks
   double t = 0.0;

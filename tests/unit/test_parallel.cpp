@@ -1,4 +1,4 @@
-// The parallel loops (core/parallel.hpp) give each thread a contiguous range in proportion to
+// The parallel stages (core/parallel.hpp) give each thread a contiguous range in proportion to
 // its measured speed. What must hold whatever the speeds: the ranges cover every index once,
 // in thread order, none shorter than min_items; the shares move towards the faster thread and
 // stay within their bounds. ThreadShares is fed made-up timings here, so these checks do not
@@ -78,88 +78,120 @@ BOOST_AUTO_TEST_CASE(thread_shares_stay_within_their_bounds) {
   BOOST_TEST(share_of(s3, 0, 2) == 0.5, boost::test_tools::tolerance(1e-6));
 }
 
-// Every index of both loops once, on two threads, over many calls while the shares move.
-BOOST_AUTO_TEST_CASE(loops_visit_every_index_once_on_two_threads) {
+namespace {
+
+// team_reduce and team_phases (3 phases) over the planned ranges: counts of each index, the
+// OR of a flag and the largest value of k % 977 (k < n), as one string of checks
+struct TeamVisit {
+  std::size_t wrong = 0;
+  int flag = 0;
+  double largest = 0.0;
+};
+
+TeamVisit visit(TeamRanges& team, std::size_t n, bool uneven) {
+  std::vector<int> seen(n, 0), phase_seen(3 * n, 0);
+  int* sp = seen.data();
+  int* pp = phase_seen.data();
+  TeamVisit v;
+  // uneven work: the first half costs more, so the shares move between steps
+  v.flag = team_reduce(team, 0, [=](std::size_t a, std::size_t e) {
+    int f = 0;
+    for (std::size_t k = a; k < e; ++k) {
+      volatile double x = 0.0;
+      for (int q = 0; q < (uneven && k < n / 2 ? 40 : 1); ++q) x = x + 1.0;
+      ++sp[k];
+      f |= int(k == 12345 % n);
+    }
+    return f;
+  }, [](int x, int y) { return x | y; });
+  v.largest = team_reduce(team, 0.0, [](std::size_t a, std::size_t e) {
+    double m = 0.0;
+    for (std::size_t k = a; k < e; ++k) m = std::max(m, double(k % 977));
+    return m;
+  }, [](double x, double y) { return std::max(x, y); });
+  team_phases(team, 3, [=](std::size_t a, std::size_t e, int phase) {
+    for (std::size_t k = a; k < e; ++k) ++pp[std::size_t(phase) * n + k];
+  });
+  for (int c : seen) v.wrong += c != 1;
+  for (int c : phase_seen) v.wrong += c != 1;
+  return v;
+}
+
+}  // namespace
+
+// Every index once in every stage, on two threads, over many steps while the shares move;
+// the ranges are the same for every stage of a step and cover [0, n) in thread order.
+BOOST_AUTO_TEST_CASE(team_stages_visit_every_index_once_on_two_threads) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(2);
-  const std::size_t n = 20000, m = 333;
-  std::vector<int> seen(n), seen_then(m);
-  for (int call = 0; call < 30; ++call) {
-    std::fill(seen.begin(), seen.end(), 0);
-    std::fill(seen_then.begin(), seen_then.end(), 0);
-    int* sp = seen.data();
-    int* tp = seen_then.data();
-    // uneven work: the first half costs more, so the shares move between calls
-    const int flag = parallel_any_then(n, [=](std::size_t k) {
-      volatile double x = 0.0;
-      for (int q = 0; q < (k < n / 2 ? 40 : 1); ++q) x = x + 1.0;
-      ++sp[k];
-      return int(k == 12345);
-    }, m, [=](std::size_t k) { ++tp[k]; return 0; });
-    BOOST_TEST(flag == 1);
-    std::size_t wrong = 0;
-    for (int v : seen) wrong += v != 1;
-    for (int v : seen_then) wrong += v != 1;
-    BOOST_TEST(wrong == 0u);
-    std::fill(seen.begin(), seen.end(), 0);
-    const double largest = parallel_reduce(n, 0.0, [=](std::size_t a, std::size_t e) {
-      double m = 0.0;
-      for (std::size_t k = a; k < e; ++k) { ++sp[k]; m = std::max(m, double(k % 977)); }
-      return m;
-    }, [](double x, double y) { return std::max(x, y); });
-    BOOST_TEST(largest == 976.0);
-    wrong = 0;
-    for (int v : seen) wrong += v != 1;
-    BOOST_TEST(wrong == 0u);
-    std::vector<int> phase_seen(3 * n, 0);
-    int* pp = phase_seen.data();
-    parallel_phases(n, 3, [=](std::size_t a, std::size_t e, int phase) {
-      for (std::size_t k = a; k < e; ++k) ++pp[std::size_t(phase) * n + k];
-    });
-    wrong = 0;
-    for (int v : phase_seen) wrong += v != 1;
-    BOOST_TEST(wrong == 0u);
+  const std::size_t n = 20000;
+  TeamRanges team;
+  double first_share = -1.0;
+  for (int step = 0; step < 30; ++step) {
+    team.plan(n);
+    BOOST_TEST(team.threads() == 2);
+    BOOST_TEST(team.begin(0) == 0u);
+    BOOST_TEST(team.end(0) == team.begin(1));
+    BOOST_TEST(team.end(1) == n);
+    BOOST_TEST(team.shortest() >= ThreadShares::min_items(n, 2));
+    if (step == 0) first_share = double(team.end(0)) / double(n);
+    const TeamVisit v = visit(team, n, true);
+    BOOST_TEST(v.wrong == 0u);
+    BOOST_TEST(v.flag == 1);
+    BOOST_TEST(v.largest == 976.0);
+    team.learn();
   }
+  BOOST_TEST(first_share == 0.5);
   omp_set_num_threads(saved);
 }
 
-// A team larger than ThreadShares::max_threads gets equal ranges, untimed, and still covers
-// every index once (an earlier draft skipped the work of such a team altogether).
-BOOST_AUTO_TEST_CASE(loops_on_more_threads_than_timed_still_visit_every_index_once) {
+// A short loop stays on the calling thread: one range, [0, n), and no OpenMP region.
+BOOST_AUTO_TEST_CASE(team_of_a_small_scene_is_one_range) {
   const int saved = omp_get_max_threads();
-  const int team = ThreadShares::max_threads + 6;
-  omp_set_num_threads(team);
-  const std::size_t n = 5000, m = 100;
-  std::vector<int> seen(n, 0), seen_then(m, 0), phase_seen(2 * n, 0);
-  int* sp = seen.data();
-  int* tp = seen_then.data();
-  int* pp = phase_seen.data();
-  const int flag = parallel_any_then(n, [=](std::size_t k) {
-#pragma omp atomic
-    ++sp[k];
-    return int(k == n - 1);
-  }, m, [=](std::size_t k) {
-#pragma omp atomic
-    ++tp[k];
-    return 0;
-  });
-  const double largest = parallel_reduce(n, 0.0, [](std::size_t a, std::size_t e) {
-    return e > a ? double(e - 1) : 0.0;
-  }, [](double x, double y) { return std::max(x, y); });
-  parallel_phases(n, 2, [=](std::size_t a, std::size_t e, int phase) {
-    for (std::size_t k = a; k < e; ++k) {
-#pragma omp atomic
-      ++pp[std::size_t(phase) * n + k];
-    }
-  });
+  omp_set_num_threads(2);
+  TeamRanges team;
+  team.plan(7);
+  BOOST_TEST(team.threads() == 1);
+  BOOST_TEST(team.begin(0) == 0u);
+  BOOST_TEST(team.end(0) == 7u);
+  const TeamVisit v = visit(team, 7, false);
+  BOOST_TEST(v.wrong == 0u);
+  BOOST_TEST(v.largest == 6.0);
   omp_set_num_threads(saved);
-  BOOST_TEST(flag == 1);
-  BOOST_TEST(largest == double(n - 1));
-  std::size_t wrong = 0;
-  for (int v : seen) wrong += v != 1;
-  for (int v : seen_then) wrong += v != 1;
-  for (int v : phase_seen) wrong += v != 1;
-  BOOST_TEST(wrong == 0u);
+}
+
+// A team smaller than planned (here a nested region, which gets one thread) takes the ranges
+// in turn, and a request for more threads than ThreadShares times is capped at max_threads:
+// every index still once (an earlier draft skipped the work of such a team altogether).
+BOOST_AUTO_TEST_CASE(team_smaller_or_larger_than_planned_still_visits_every_index_once) {
+  const int saved = omp_get_max_threads();
+  const int saved_levels = omp_get_max_active_levels();
+  omp_set_num_threads(2);
+  omp_set_max_active_levels(1);
+  const std::size_t n = 20000;
+  TeamRanges team;
+  team.plan(n);
+  TeamVisit inner;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    inner = visit(team, n, false);  // the nested regions inside run on one thread
+  }
+  BOOST_TEST(inner.wrong == 0u);
+  BOOST_TEST(inner.flag == 1);
+  BOOST_TEST(inner.largest == 976.0);
+  omp_set_max_active_levels(saved_levels);
+
+  omp_set_num_threads(ThreadShares::max_threads + 6);
+  TeamRanges big;
+  big.plan(n);
+  BOOST_TEST(big.threads() == ThreadShares::max_threads);
+  const TeamVisit v = visit(big, n, false);
+  big.learn();
+  omp_set_num_threads(saved);
+  BOOST_TEST(v.wrong == 0u);
+  BOOST_TEST(v.flag == 1);
+  BOOST_TEST(v.largest == 976.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
