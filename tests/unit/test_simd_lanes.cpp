@@ -5,6 +5,8 @@
 // every tangential law and both rolling laws, compared with memcmp.
 #include "world/step.hpp"
 #include <boost/test/unit_test.hpp>
+#include <cstdint>
+#include <vector>
 #include <cstring>
 #include <random>
 
@@ -115,6 +117,20 @@ BOOST_AUTO_TEST_CASE(lanes_give_the_same_bits_as_one_contact) {
   check_model<ContactModel<true, TangentialCoulomb, RollingNone>>("coulomb");
   check_model<ContactModel<false, TangentialViscoElastic, RollingNone>>("visco_elastic, unclipped normal");
   check_model<ContactModel<true, TangentialNone, RollingNone>>("frictionless");
+}
+
+// The per-grain arrays start on a cache line, so the lanes' 64-byte loads of the per-grain
+// loops do not straddle two lines (src/core/aligned_heap.cpp): any vector of 4 kB or more,
+// whatever its element type; a small one keeps malloc's 16 bytes.
+BOOST_AUTO_TEST_CASE(large_arrays_start_on_a_cache_line) {
+  for (std::size_t n : {512u, 4500u, 18000u, 72001u}) {
+    std::vector<double> d(n);
+    std::vector<std::int32_t> i(2 * n);
+    BOOST_TEST(reinterpret_cast<std::uintptr_t>(d.data()) % 64 == 0u);
+    BOOST_TEST(reinterpret_cast<std::uintptr_t>(i.data()) % 64 == 0u);
+  }
+  std::vector<double> small(3);
+  BOOST_TEST(reinterpret_cast<std::uintptr_t>(small.data()) % 16 == 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
