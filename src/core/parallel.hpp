@@ -156,6 +156,16 @@ inline R team_reduce(TeamRanges& team, R init, Range&& range, Join&& join) {
   return result;
 }
 
+// range(begin, end) on each range of `team`, for a stage that returns nothing.
+template <class Range>
+inline void team_for(TeamRanges& team, Range&& range) {
+  team_reduce(team, 0, [&range](std::size_t a, std::size_t e) {
+    auto r = range;
+    r(a, e);
+    return 0;
+  }, [](int x, int) { return x; });
+}
+
 // body(begin, end, phase) on each range of `team` for phase 0, 1, ..., phases - 1: every
 // range ends a phase before any starts the next. One thread: the phases in order.
 template <class Body>

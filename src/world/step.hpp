@@ -279,11 +279,10 @@ struct Stepper {
   // body(k) for every grain k, on each thread's grains (World::team).
   template <class Body>
   static void each_grain(World& w, const Body& body) {
-    team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+    team_for(w.team, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
       auto b = body;
       for (std::size_t k = a; k < e; ++k) b(k);
-      return 0;
-    }, [](int x, int) { return x; });
+    });
   }
 
   // The body of stage 4 for grain k.
@@ -471,10 +470,9 @@ struct Stepper {
     const std::size_t reach = std::size_t(w.by_grain.reach);
     if (!sweep || !sweeps(w)) {
       each_grain(w, sums);
-      team_reduce(w.team, 0, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+      team_for(w.team, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
         torques(row[a], row[e]);  // the pairs whose first grain is one of the thread's
-        return 0;
-      }, [](int x, int) { return x; });
+      });
       each_grain(w, roll_sums);
       wall_loads(w);
       if constexpr (Kick) finish_step<false>(w, *bad);
