@@ -92,6 +92,14 @@ inline vdouble sign_of(vdouble v) {
 // field (one AVX add, or two SSE2 adds).
 typedef double vdouble4 __attribute__((vector_size(32)));
 inline vdouble4 load4(const double* p) { vdouble4 v; std::memcpy(&v, p, sizeof v); return v; }
+// The record with its last field f replaced by 1.0 where f > 0 and 0.0 elsewhere (a loaded
+// contact counted, PairForce): a compare, an and and a blend, no branch.
+inline vdouble4 loaded_count(vdouble4 v) {
+  typedef long long vlong4 __attribute__((vector_size(32)));
+  const vdouble4 one{1.0, 1.0, 1.0, 1.0};
+  const vdouble4 count = (vdouble4)((vlong4)(v > vdouble4{}) & (vlong4)one);
+  return __builtin_shufflevector(v, count, 0, 1, 2, 7);
+}
 
 // Records of four consecutive doubles (a packed grain, a PairForce) to and from lanes:
 // gather4 puts field f of the record at rec[l] + offset into lane l of out[f]; scatter4 is the

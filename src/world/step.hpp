@@ -153,7 +153,7 @@ struct Stepper {
     // raw pointers: stores through them cannot alias the pointers themselves (no byte
     // stores here, see PairArrays::slip), so nothing is reloaded per pair
     constexpr bool roll = Model::Rolling::active;
-    double* fn = roll ? c.fn.data() : nullptr; double* dl = roll ? c.delta.data() : nullptr;
+    double* dl = roll ? c.delta.data() : nullptr;
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
     PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
@@ -174,16 +174,14 @@ struct Stepper {
       if constexpr (Model::has_history) store(dsa + p0, h.ds);
       const T zero = splat<T>(0.0);
       const T fn_t = select(touch, r.fn, zero);
-      if constexpr (roll) { store(fn + p0, fn_t); store(dl + p0, select(touch, r.delta, zero)); }
-      // PairForce::normal: Fn, or with rolling 1 where Fn > 0 (counted by the gather)
-      const T normal = roll ? select(fn_t > zero, zero + 1.0, zero) : fn_t;
+      if constexpr (roll) store(dl + p0, select(touch, r.delta, zero));
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
 #pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
-      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), normal, rec);
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), fn_t, rec);
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
@@ -289,8 +287,9 @@ struct Stepper {
   static auto grain_sums(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
-    const std::uint32_t* off = w.by_grain.offset.data();
-    const std::uint32_t* ent = w.by_grain.entry.data();
+    const std::uint32_t* row = w.by_grain.row.data();
+    const std::uint32_t* soff = w.by_grain.second_offset.data();
+    const std::uint32_t* second = w.by_grain.second.data();
     const PairForce* pf = w.cg.force.data();
     const double* rad = g.r.data();
     const std::uint32_t* woff = w.wall_offset.data();
@@ -315,12 +314,19 @@ struct Stepper {
     return [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
       // ascending pair order, as four scalar sums would give
-      // (fx, fy, Ft, normal) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j; with
-      // rolling the last field sums to the count z of loaded contacts (PairForce)
-      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
+      // (fx, fy, Ft, Fn) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j; with
+      // rolling Fn is first turned into 1 where Fn > 0 and 0 elsewhere, so that the last field
+      // sums to the count z of loaded contacts (PairForce). Ascending pair order: the pairs
+      // where k is j, then its own row (GrainPairIndex).
+      auto record = [pf](std::uint32_t p) __attribute__((always_inline)) {
+        const vdouble4 rec = load4(&pf[p].fx);
+        if constexpr (roll) return loaded_count(rec);
+        else return rec;
+      };
+      const vdouble4 as_j{-1.0, -1.0, rad[k], 1.0}, as_i{1.0, 1.0, rad[k], 1.0};
       vdouble4 sum{};
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e)
-        sum += load4(&pf[ent[e] >> 1].fx) * side[ent[e] & 1u];
+      for (std::uint32_t e = soff[k]; e < soff[k + 1]; ++e) sum += record(second[e]) * as_j;
+      for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) sum += record(p) * as_i;
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
@@ -366,7 +372,7 @@ struct Stepper {
     const RollGrain* rg = w.roll.data();
     PairArrays& c = w.cg;
     const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
-    const double* fn = c.fn.data(); const double* dl = c.delta.data();
+    const PairForce* force = c.force.data(); const double* dl = c.delta.data();
     const ContactParams* table = w.pair_params.data();
     const std::int32_t* param = c.param.data();
     double* troll = c.troll.data();
@@ -393,7 +399,7 @@ struct Stepper {
       const RollGrain& b = rg[pj[p]];
       const double A[4] = {a.r, a.spin_pred, a.contacts, a.inv_i};
       const double B[4] = {b.r, b.spin_pred, b.contacts, b.inv_i};
-      troll[p] = torque(table[param[p]], fn[p], dl[p], A, B);
+      troll[p] = torque(table[param[p]], force[p].fn, dl[p], A, B);
     };
     // pairs p0 .. p1 - 1: simd_width at a time when they share one material, the rest alone
     return [=](std::size_t p0, std::size_t p1) __attribute__((always_inline)) {
@@ -404,9 +410,12 @@ struct Stepper {
           const double* ra[W]; const double* rb[W];
 #pragma GCC unroll 8
           for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
-          vdouble A[4], B[4];
-          gather4(ra, 0, A); gather4(rb, 0, B);
-          store(troll + p, torque(prm, load(fn + p), load(dl + p), A, B));
+          const double* rf[W];
+#pragma GCC unroll 8
+          for (std::size_t l = 0; l < W; ++l) rf[l] = &force[p + l].fx;
+          vdouble A[4], B[4], F[4];
+          gather4(ra, 0, A); gather4(rb, 0, B); gather4(rf, 0, F);
+          store(troll + p, torque(prm, F[3], load(dl + p), A, B));
         }
       for (; p < p1; ++p) one(p);
     };
@@ -415,8 +424,9 @@ struct Stepper {
   static auto add_rolling(World& w) {
     const RollGrain* rg = w.roll.data();
     const double* troll = w.cg.troll.data();
-    const std::uint32_t* off = w.by_grain.offset.data();
-    const std::uint32_t* ent = w.by_grain.entry.data();
+    const std::uint32_t* row = w.by_grain.row.data();
+    const std::uint32_t* soff = w.by_grain.second_offset.data();
+    const std::uint32_t* second = w.by_grain.second.data();
     const std::uint32_t* woff = w.wall_offset.data();
     const index_t* wwall = w.wwall.data();
     const Wall* walls = w.walls.data();
@@ -437,11 +447,10 @@ struct Stepper {
       return tk;
     };
     return [=](std::size_t k) __attribute__((always_inline)) {
-      // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
-      // side (which is unpredictable)
-      constexpr double sign[2] = {1.0, -1.0};
+      // in ascending pair order (GrainPairIndex): -m where k is j, then +m along its row
       double t = 0;
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
+      for (std::uint32_t e = soff[k]; e < soff[k + 1]; ++e) t -= troll[second[e]];
+      for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) t += troll[p];
       const double tk = gt[k] + t;
       gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
     };

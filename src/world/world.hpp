@@ -25,15 +25,15 @@ struct alignas(64) HotGrain {
 };
 
 // What the gather reads of a grain pair: the contact force on i (on j it is the opposite),
-// the tangential force Ft, and `normal` (zeros where the grains are apart). One record per
-// pair, read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and
+// the tangential force Ft, and the normal force Fn (zeros where the grains are apart). One
+// record per pair, read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and
 // (-1, -1, r_j, 1) for j, which gives exactly the products and sums of a record per side (each
-// grain's torque is its own radius times Ft, eq. 2.14) from half the memory.
-// `normal` is Fn for models without rolling resistance; with it, 1 where Fn > 0 and 0
-// elsewhere, so that the same sum counts each grain's loaded contacts z for the limiter
-// (Fn is then in PairArrays::fn). PairArrays::normal_force reads Fn for either.
+// grain's torque is its own radius times Ft, eq. 2.14) from half the memory. With rolling
+// resistance the gather turns the last field into 1 where Fn > 0 before it sums, so the same
+// sum counts each grain's loaded contacts z for the limiter, and the rolling pass reads Fn
+// here too (no array of its own: 16 bytes less written and read per pair).
 struct PairForce {
-  double fx, fy, ft, normal;
+  double fx, fy, ft, fn;
 };
 
 // What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) as one
@@ -47,22 +47,23 @@ struct alignas(32) RollGrain {
 
 // What the step keeps of each grain pair, aligned with World::pairs, and nothing more: the
 // force record the gather reads, the tangential spring history, the slip flag, and for
-// rolling models the two inputs of the rolling pass. The normal and the overlap are not
-// stored: World::pair_state recomputes them from the packed grains (contact_geometry, the
-// kernel's own operations), so a measurement sees the bits the laws saw.
+// rolling models the overlap the rolling pass reads and the torque it writes. The normal is
+// not stored, nor the overlap without rolling: World::pair_state recomputes them from the
+// packed grains (contact_geometry, the kernel's own operations), so a measurement sees the
+// bits the laws saw.
 struct PairArrays {
   std::vector<PairForce> force;
   std::vector<double> ds;                     // tangential spring history (empty if none)
-  std::vector<double> fn, delta;              // rolling models only: read by the rolling pass
+  std::vector<double> delta;                  // rolling models only: read by the rolling pass
   std::vector<double> troll;                  // rolling models only: torque on i (on j: -troll)
   // 1 when slipping. An int, not a byte: a byte store may alias anything, so in the pair
   // loop it made the compiler reload every captured pointer after it.
   std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // index into World::pair_params
-  double normal_force(std::size_t p) const { return fn.empty() ? force[p].normal : fn[p]; }
+  double normal_force(std::size_t p) const { return force[p].fn; }
   void resize(std::size_t n, bool history, bool rolling) {
     force.assign(n, PairForce{0, 0, 0, 0});
-    for (auto* v : {&fn, &delta, &troll}) v->assign(rolling ? n : 0, 0.0);
+    for (auto* v : {&delta, &troll}) v->assign(rolling ? n : 0, 0.0);
     param.assign(n, 0);
     if (history) ds.resize(n, 0.0); else ds.clear();
     slip.assign(n, 0);
