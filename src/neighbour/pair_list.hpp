@@ -45,37 +45,33 @@ struct PairList {
   }
 };
 
-// For the deterministic gather: grain k's pairs in ascending pair order are the pairs (i, k)
-// with i < k, which all come before row k in the list sorted by i, then row k itself. So the
-// gather reads the first from a list of pair indices (`second`, compressed rows at
-// `second_offset`) and the second as the contiguous range [row[k], row[k + 1]), with no index
-// at all: half the index memory of one entry per pair and side, and the rows read in order.
+// For the deterministic gather: the pairs of each grain in ascending pair order, stored as
+// (pair index << 1 | side), side 0 when the grain is i, 1 when it is j (compressed rows).
 struct GrainPairIndex {
+  std::vector<std::uint32_t> offset;  // n_grains + 1
+  std::vector<std::uint32_t> entry;
   // The pairs whose first grain is k: [row[k], row[k + 1]) (the list is sorted by i), and
   // the largest j - i of the list: how far ahead of a pair's first grain its second can be.
-  std::vector<std::uint32_t> row;            // n_grains + 1
-  // The pairs whose second grain is k: second[e] for e in [second_offset[k], second_offset[k + 1]),
-  // ascending.
-  std::vector<std::uint32_t> second_offset;  // n_grains + 1
-  std::vector<std::uint32_t> second;
+  std::vector<std::uint32_t> row;     // n_grains + 1
   index_t reach = 0;
 
   void build(const PairList& pl, std::size_t n_grains) {
     row.assign(n_grains + 1, 0);
-    second_offset.assign(n_grains + 1, 0);
     reach = 0;
     for (std::size_t p = 0; p < pl.size(); ++p) {
       ++row[pl.i[p] + 1];
-      ++second_offset[pl.j[p] + 1];
       reach = std::max(reach, index_t(pl.j[p] - pl.i[p]));
     }
-    for (std::size_t g = 0; g < n_grains; ++g) {
-      row[g + 1] += row[g];
-      second_offset[g + 1] += second_offset[g];
+    for (std::size_t g = 0; g < n_grains; ++g) row[g + 1] += row[g];
+    offset.assign(n_grains + 1, 0);
+    for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.i[p] + 1]; ++offset[pl.j[p] + 1]; }
+    for (std::size_t g = 0; g < n_grains; ++g) offset[g + 1] += offset[g];
+    entry.resize(offset[n_grains]);
+    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t p = 0; p < pl.size(); ++p) {  // ascending p keeps each row sorted
+      entry[fill[pl.i[p]]++] = std::uint32_t(p << 1);
+      entry[fill[pl.j[p]]++] = std::uint32_t(p << 1 | 1u);
     }
-    second.resize(pl.size());
-    std::vector<std::uint32_t> fill(second_offset.begin(), second_offset.end() - 1);
-    for (std::size_t p = 0; p < pl.size(); ++p) second[fill[pl.j[p]]++] = std::uint32_t(p);  // ascending p
   }
 };
 

@@ -287,9 +287,8 @@ struct Stepper {
   static auto grain_sums(World& w) {
     Grains& g = w.g;
     const std::size_t n = g.size();
-    const std::uint32_t* row = w.by_grain.row.data();
-    const std::uint32_t* soff = w.by_grain.second_offset.data();
-    const std::uint32_t* second = w.by_grain.second.data();
+    const std::uint32_t* off = w.by_grain.offset.data();
+    const std::uint32_t* ent = w.by_grain.entry.data();
     const PairForce* pf = w.cg.force.data();
     const double* rad = g.r.data();
     const std::uint32_t* woff = w.wall_offset.data();
@@ -316,17 +315,14 @@ struct Stepper {
       // ascending pair order, as four scalar sums would give
       // (fx, fy, Ft, Fn) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j; with
       // rolling Fn is first turned into 1 where Fn > 0 and 0 elsewhere, so that the last field
-      // sums to the count z of loaded contacts (PairForce). Ascending pair order: the pairs
-      // where k is j, then its own row (GrainPairIndex).
-      auto record = [pf](std::uint32_t p) __attribute__((always_inline)) {
-        const vdouble4 rec = load4(&pf[p].fx);
-        if constexpr (roll) return loaded_count(rec);
-        else return rec;
-      };
-      const vdouble4 as_j{-1.0, -1.0, rad[k], 1.0}, as_i{1.0, 1.0, rad[k], 1.0};
+      // sums to the count z of loaded contacts (PairForce)
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
       vdouble4 sum{};
-      for (std::uint32_t e = soff[k]; e < soff[k + 1]; ++e) sum += record(second[e]) * as_j;
-      for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) sum += record(p) * as_i;
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
+        vdouble4 rec = load4(&pf[ent[e] >> 1].fx);
+        if constexpr (roll) rec = loaded_count(rec);
+        sum += rec * side[ent[e] & 1u];
+      }
       double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
       if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
@@ -424,9 +420,8 @@ struct Stepper {
   static auto add_rolling(World& w) {
     const RollGrain* rg = w.roll.data();
     const double* troll = w.cg.troll.data();
-    const std::uint32_t* row = w.by_grain.row.data();
-    const std::uint32_t* soff = w.by_grain.second_offset.data();
-    const std::uint32_t* second = w.by_grain.second.data();
+    const std::uint32_t* off = w.by_grain.offset.data();
+    const std::uint32_t* ent = w.by_grain.entry.data();
     const std::uint32_t* woff = w.wall_offset.data();
     const index_t* wwall = w.wwall.data();
     const Wall* walls = w.walls.data();
@@ -447,10 +442,11 @@ struct Stepper {
       return tk;
     };
     return [=](std::size_t k) __attribute__((always_inline)) {
-      // in ascending pair order (GrainPairIndex): -m where k is j, then +m along its row
+      // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
+      // side (which is unpredictable)
+      constexpr double sign[2] = {1.0, -1.0};
       double t = 0;
-      for (std::uint32_t e = soff[k]; e < soff[k + 1]; ++e) t -= troll[second[e]];
-      for (std::uint32_t p = row[k]; p < row[k + 1]; ++p) t += troll[p];
+      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
       const double tk = gt[k] + t;
       gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
     };
