@@ -483,7 +483,11 @@ struct Stepper {
       if constexpr (Kick) finish_step<false>(w, *bad);
       return;
     }
-    constexpr std::size_t block = 256;
+    // 1024 grains a block: their records (about 300 kB) stay in the 1 MB L2 between the
+    // parts of the sweep. Against 256 (session 9, thesis, one thread, 6 alternated pairs on
+    // both vCPUs): 0.965 at N 72000 and at 4500, 11 of 12 pairs faster; two threads at 18000
+    // 0.985. The same bits (a block changes only the interleaving of independent work).
+    constexpr std::size_t block = 1024;
     int not_finite = 0;
     team_phases(w.team, 3, [=, &not_finite](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
       const std::size_t head = std::min(a + reach, e);
