@@ -31,7 +31,7 @@ struct alignas(64) HotGrain {
 // grain's torque is its own radius times Ft, eq. 2.14) from half the memory. With rolling
 // resistance the gather turns the last field into 1 where Fn > 0 before it sums, so the same
 // sum counts each grain's loaded contacts z for the limiter, and the rolling pass reads Fn
-// here too (no array of its own: 16 bytes less written and read per pair).
+// here too (no array of its own: 8 bytes a pair less to write and to read back).
 struct PairForce {
   double fx, fy, ft, fn;
 };
