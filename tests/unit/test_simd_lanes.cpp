@@ -121,7 +121,8 @@ BOOST_AUTO_TEST_CASE(lanes_give_the_same_bits_as_one_contact) {
 
 // The per-grain arrays start on a cache line, so the lanes' 64-byte loads of the per-grain
 // loops do not straddle two lines (src/core/aligned_heap.cpp): any vector of 4 kB or more,
-// whatever its element type; a small one keeps malloc's 16 bytes.
+// whatever its element type (512 doubles = 4096 bytes is the smallest that must be aligned;
+// a smaller block keeps malloc's 16 bytes, which nothing here can tell from chance).
 BOOST_AUTO_TEST_CASE(large_arrays_start_on_a_cache_line) {
   for (std::size_t n : {512u, 4500u, 18000u, 72001u}) {
     std::vector<double> d(n);
@@ -129,8 +130,6 @@ BOOST_AUTO_TEST_CASE(large_arrays_start_on_a_cache_line) {
     BOOST_TEST(reinterpret_cast<std::uintptr_t>(d.data()) % 64 == 0u);
     BOOST_TEST(reinterpret_cast<std::uintptr_t>(i.data()) % 64 == 0u);
   }
-  std::vector<double> small(3);
-  BOOST_TEST(reinterpret_cast<std::uintptr_t>(small.data()) % 16 == 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -171,15 +171,16 @@ run_dem2d() {  # block model N threads steps rep
 run_dem2d_side() {  # model N steps rep
   local model=$1 N=$2 steps=$3 rep=$4 load c tag pids=()
   load=$(cut -d' ' -f1 /proc/loadavg)
+  side_tag() { echo "dem2d_${model}_N${N}_t1_r${rep}_side$1"; }
   for c in 0 1; do
-    tag=dem2d_${model}_N${N}_t1_r${rep}_side${c}
+    tag=$(side_tag "$c")
     taskset -c "$c" /usr/bin/time -v -o "logs/dem2d/$tag.time" "$DEM2D" bench --from "data/prep_N$N.data" \
       --model "$model" --threads 1 --steps "$steps" --json > "logs/dem2d/$tag.json" &
     pids+=($!)
   done
   wait "${pids[@]}"
   for c in 0 1; do
-    tag=dem2d_${model}_N${N}_t1_r${rep}_side${c}
+    tag=$(side_tag "$c")
     $PY record --runs "$RUNS" --code dem2d --block side --model "$model" --n "$N" --par 1 \
       --steps "$steps" --rep "$rep" --load "$load" --cpu "$c" --log "logs/dem2d/$tag.json" --time "logs/dem2d/$tag.time"
   done

@@ -466,6 +466,12 @@ def cmd_report(a):
     targets.append(dict(target="2 threads >= 1.8x one thread at N >= 18000",
                         values={"%s_%d" % (dm, N): speedups.get((dm, N)) for dm in ("plain", "thesis") for N in sizes},
                         status=st))
+    # beside it, what two independent one-thread processes got in the same block: a speed-up the
+    # machine itself did not give two jobs at the time cannot be asked of two threads
+    ceil = ", ".join("%s %s at %d" % (dm, fmt(side.get((dm, N))), N) for dm in ("plain", "thesis") for N in big
+                     if side.get((dm, N)) is not None)
+    if ceil:
+        shown += "; two one-thread processes at once (same block): " + ceil
     w("| 2 threads >= 1.8x one thread at N >= 18000 (both models) | speed-up %s | **%s** |" % (shown, st))
     vals = [scal.get("dem2d plain, 1 thread"), scal.get("dem2d thesis, 1 thread")] if scal else []
     st = verdict(vals, lambda v: v <= TARGET_SCALING)
