@@ -24,8 +24,8 @@ void CellGrid::bin(const Grains& g, double skin) {
     ny_ = std::max(1L, long((ymax - ymin) / h_) + 1);
   }
   const std::size_t nc = std::size_t(nx_ * ny_);
-  cell_of_.resize(n);
-  start_.assign(nc + 1, 0);
+  resize_reusing(cell_of_, n);
+  assign_reusing(start_, nc + 1, index_t{0});
   for (std::size_t k = 0; k < n; ++k) {
     const long cx = std::min(nx_ - 1, long((g.x[k] - x0_) / h_));
     const long cy = std::min(ny_ - 1, long((g.y[k] - y0_) / h_));
@@ -33,10 +33,11 @@ void CellGrid::bin(const Grains& g, double skin) {
     ++start_[std::size_t(cell_of_[k]) + 1];
   }
   for (std::size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
-  id_.resize(n); x_.resize(n); y_.resize(n); r_.resize(n);
-  std::vector<index_t> fill(start_.begin(), start_.end() - 1);
+  resize_reusing(id_, n); resize_reusing(x_, n); resize_reusing(y_, n); resize_reusing(r_, n);
+  resize_reusing(fill_, nc);
+  std::copy(start_.begin(), start_.end() - 1, fill_.begin());
   for (std::size_t k = 0; k < n; ++k) {  // ascending k: each cell lists its grains in order
-    const index_t s = fill[cell_of_[k]]++;
+    const index_t s = fill_[cell_of_[k]]++;
     id_[s] = index_t(k); x_[s] = g.x[k]; y_[s] = g.y[k]; r_[s] = g.r[k];
   }
 }

@@ -4,6 +4,7 @@
 // follow the grains, so grains may go anywhere.
 #pragma once
 #include "core/grains.hpp"
+#include "core/reuse.hpp"
 #include "neighbour/pair_list.hpp"
 #include <vector>
 
@@ -25,6 +26,7 @@ class CellGrid {
   // so the candidate tests read contiguous memory instead of chasing a linked list.
   std::vector<index_t> start_, id_, cell_of_;
   std::vector<double> x_, y_, r_;
+  std::vector<index_t> fill_;  // bin's scratch; all of these keep their storage (core/reuse.hpp)
 };
 
 }  // namespace dem2d

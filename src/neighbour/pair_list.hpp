@@ -2,6 +2,7 @@
 // search strategy gives the same list in the same order and the forces come out bit for bit
 // the same (issue 2: all pairs and the grid must agree exactly).
 #pragma once
+#include "core/reuse.hpp"
 #include "core/types.hpp"
 #include <algorithm>
 #include <cstdint>
@@ -27,11 +28,15 @@ struct PairList {
     index_t top = 0;
     for (std::size_t p = 0; p < np; ++p) top = std::max(top, i[p]);
     const std::size_t rows = std::size_t(top) + 1;
-    std::vector<std::uint32_t> start(rows + 1, 0);
+    std::vector<std::uint32_t>& start = start_;
+    std::vector<std::uint32_t>& fill = fill_;
+    std::vector<index_t>& sj = sj_;
+    assign_reusing(start, rows + 1, std::uint32_t{0});
     for (std::size_t p = 0; p < np; ++p) ++start[std::size_t(i[p]) + 1];
     for (std::size_t a = 0; a < rows; ++a) start[a + 1] += start[a];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    std::vector<index_t> sj(np);
+    resize_reusing(fill, rows);
+    std::copy(start.begin(), start.end() - 1, fill.begin());
+    resize_reusing(sj, np);
     for (std::size_t p = 0; p < np; ++p) sj[fill[i[p]]++] = j[p];
     for (std::size_t a = 0; a < rows; ++a)
       for (std::uint32_t s = start[a]; s < start[a + 1]; ++s) {
@@ -41,8 +46,13 @@ struct PairList {
         sj[t] = v;
         i[s] = index_t(a);
       }
-    j.swap(sj);
+    j.swap(sj);  // the old j's storage is the next sort's scratch
   }
+
+ private:
+  // the sort's scratch, kept between rebuilds (core/reuse.hpp)
+  std::vector<std::uint32_t> start_, fill_;
+  std::vector<index_t> sj_;
 };
 
 // For the deterministic gather: the pairs of each grain in ascending pair order, stored as
@@ -54,6 +64,7 @@ struct GrainPairIndex {
   // the largest j - i of the list: how far ahead of a pair's first grain its second can be.
   std::vector<std::uint32_t> row;     // n_grains + 1
   index_t reach = 0;
+  std::vector<std::uint32_t> fill;    // build's scratch, kept between rebuilds (core/reuse.hpp)
 
   void build(const PairList& pl, std::size_t n_grains) {
     row.assign(n_grains + 1, 0);
@@ -66,8 +77,9 @@ struct GrainPairIndex {
     offset.assign(n_grains + 1, 0);
     for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.i[p] + 1]; ++offset[pl.j[p] + 1]; }
     for (std::size_t g = 0; g < n_grains; ++g) offset[g + 1] += offset[g];
-    entry.resize(offset[n_grains]);
-    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+    resize_reusing(entry, offset[n_grains]);
+    resize_reusing(fill, n_grains);
+    std::copy(offset.begin(), offset.end() - 1, fill.begin());
     for (std::size_t p = 0; p < pl.size(); ++p) {  // ascending p keeps each row sorted
       entry[fill[pl.i[p]]++] = std::uint32_t(p << 1);
       entry[fill[pl.j[p]]++] = std::uint32_t(p << 1 | 1u);

@@ -46,26 +46,30 @@ void index_walls(World& w) {
 void rebuild_pairs(World& w) {
   const bool hist = w.has_history(), roll = w.has_rolling();
   const std::size_t n = w.n_grains();
+  RebuildScratch& sc = w.rebuild_scratch;
+  // the old list's keys and history (swapped out, not copied: each vector and its scratch
+  // trade buffers, so both keep their storage)
+  auto keys_of = [](std::vector<std::uint64_t>& keys, const auto& a, const auto& b) {
+    resize_reusing(keys, a.size());
+    for (std::size_t p = 0; p < a.size(); ++p) keys[p] = pair_key(a[p], b[p]);
+  };
   // grain-grain
-  std::vector<std::uint64_t> old_keys(w.pairs.size());
-  for (std::size_t p = 0; p < w.pairs.size(); ++p) old_keys[p] = pair_key(w.pairs.i[p], w.pairs.j[p]);
-  std::vector<double> old_ds = w.cg.ds;
+  keys_of(sc.old_keys, w.pairs.i, w.pairs.j);
+  sc.old_ds.swap(w.cg.ds);
   if (w.method == NeighbourKind::all_pairs) find_pairs_all(w.g, w.skin, w.pairs);
   else if (w.method == NeighbourKind::cell_grid) w.grid.find_pairs(w.g, w.skin, w.pairs);
   // listed: the scene's pairs stay as they are
   w.cg.resize(w.pairs.size(), hist, roll);
   w.pairs_evaluated = false;
   if (hist) {
-    std::vector<std::uint64_t> keys(w.pairs.size());
-    for (std::size_t p = 0; p < w.pairs.size(); ++p) keys[p] = pair_key(w.pairs.i[p], w.pairs.j[p]);
-    carry_history(old_keys, old_ds, keys, w.cg.ds);
+    keys_of(sc.keys, w.pairs.i, w.pairs.j);
+    carry_history(sc.old_keys, sc.old_ds, sc.keys, w.cg.ds);
   }
   index_pairs(w);
 
-  // grain-wall: every grain within reach of a segment
-  std::vector<std::uint64_t> old_wkeys(w.wgrain.size());
-  for (std::size_t p = 0; p < w.wgrain.size(); ++p) old_wkeys[p] = pair_key(w.wgrain[p], w.wwall[p]);
-  std::vector<double> old_wds = w.cw.ds;
+  // grain-wall: every grain within reach of a segment (the same scratch, now free)
+  keys_of(sc.old_keys, w.wgrain, w.wwall);
+  sc.old_wds.swap(w.cw.ds);
   w.wgrain.clear(); w.wwall.clear();
   const double reach_extra = (w.method == NeighbourKind::listed) ? 1e300 : w.skin;
   for (std::size_t k = 0; k < n; ++k) {
@@ -81,11 +85,10 @@ void rebuild_pairs(World& w) {
   }
   w.cw.resize(w.wgrain.size(), hist, roll);
   index_walls(w);
-  w.wpx.assign(w.wgrain.size(), 0.0); w.wpy.assign(w.wgrain.size(), 0.0);
+  assign_reusing(w.wpx, w.wgrain.size(), 0.0); assign_reusing(w.wpy, w.wgrain.size(), 0.0);
   if (hist) {
-    std::vector<std::uint64_t> keys(w.wgrain.size());
-    for (std::size_t p = 0; p < w.wgrain.size(); ++p) keys[p] = pair_key(w.wgrain[p], w.wwall[p]);
-    carry_history(old_wkeys, old_wds, keys, w.cw.ds);
+    keys_of(sc.keys, w.wgrain, w.wwall);
+    carry_history(sc.old_keys, sc.old_wds, sc.keys, w.cw.ds);
   }
   w.x_ref = w.g.x; w.y_ref = w.g.y;
   w.wall_a_ref.resize(w.walls.size()); w.wall_b_ref.resize(w.walls.size());

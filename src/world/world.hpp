@@ -6,6 +6,7 @@
 #include "core/contact_record.hpp"
 #include "core/grains.hpp"
 #include "core/parallel.hpp"
+#include "core/reuse.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "neighbour/pair_list.hpp"
 #include "scene/scene.hpp"
@@ -61,12 +62,15 @@ struct PairArrays {
   std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // index into World::pair_params
   double normal_force(std::size_t p) const { return force[p].fn; }
+  // The storage is kept and grows with headroom (core/reuse.hpp): the pair count creeps up
+  // from one rebuild to the next. Everything is zeroed; a rebuild then carries the spring
+  // history over into `ds` (neighbour_update.cpp).
   void resize(std::size_t n, bool history, bool rolling) {
-    force.assign(n, PairForce{0, 0, 0, 0});
-    for (auto* v : {&delta, &troll}) v->assign(rolling ? n : 0, 0.0);
-    param.assign(n, 0);
-    if (history) ds.resize(n, 0.0); else ds.clear();
-    slip.assign(n, 0);
+    assign_reusing(force, n, PairForce{0, 0, 0, 0});
+    for (auto* v : {&delta, &troll}) assign_reusing(*v, rolling ? n : 0, 0.0);
+    assign_reusing(param, n, std::int32_t{0});
+    assign_reusing(ds, history ? n : 0, 0.0);
+    assign_reusing(slip, n, std::int32_t{0});
   }
 };
 
@@ -78,11 +82,18 @@ struct ContactArrays {
   std::vector<double> ds;                     // tangential spring history (empty if none)
   std::vector<std::int32_t> slip;             // 1 when slipping
   void resize(std::size_t n, bool history, bool rolling) {
-    for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti}) v->assign(n, 0.0);
-    troll.assign(rolling ? n : 0, 0.0);
-    if (history) ds.resize(n, 0.0); else ds.clear();
-    slip.assign(n, 0);
+    for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti}) assign_reusing(*v, n, 0.0);
+    assign_reusing(troll, rolling ? n : 0, 0.0);
+    assign_reusing(ds, history ? n : 0, 0.0);
+    assign_reusing(slip, n, std::int32_t{0});
   }
+};
+
+// The scratch of a neighbour rebuild (cold), kept from one rebuild to the next so that it
+// writes into pages the process already has (core/reuse.hpp).
+struct RebuildScratch {
+  std::vector<std::uint64_t> old_keys, keys;  // pair keys of the old and the new list
+  std::vector<double> old_ds, old_wds;        // the old lists' spring history (grain, wall)
 };
 
 // A grain pair as the last contact stage saw it (cold: for measurements and checks).
@@ -118,6 +129,7 @@ struct World {
   std::vector<double> x_ref, y_ref;   // positions at the last rebuild (skin criterion)
   std::vector<Vec2> wall_a_ref, wall_b_ref;
   CellGrid grid;
+  RebuildScratch rebuild_scratch;
   long long rebuilds = 0;
   TeamRanges team;                // the threads' grains in every stage of a step (core/parallel.hpp)
 

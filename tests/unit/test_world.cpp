@@ -95,6 +95,35 @@ BOOST_AUTO_TEST_CASE(grid_and_all_pairs_give_identical_bits) {
   check_same_state(a, b);
 }
 
+// A rebuild writes into the storage the pair arrays already have (core/reuse.hpp: fresh pages
+// cost 11 us each on the machine this was written on), and carries the spring history over
+// through the scratch it swaps with: rebuilt again at the same positions, the list, its
+// storage and its history are what they were.
+BOOST_AUTO_TEST_CASE(rebuild_reuses_the_pair_storage_and_carries_the_history) {
+  std::vector<double> v;
+  assign_reusing(v, 800, 1.0);
+  BOOST_TEST(v.size() == 800u);
+  BOOST_TEST(v.capacity() >= 900u);  // headroom of n / 8 for the next, slightly longer list
+  World w = run_steps(pile_scene(300, 1.0), NeighbourKind::cell_grid, 1500);
+  rebuild_pairs(w);  // the list of the present positions (the last was built at x_ref)
+  const std::size_t np = w.pairs.size();
+  BOOST_TEST(np > 300u);
+  std::size_t loaded = 0;
+  for (double d : w.cg.ds) loaded += d != 0.0;
+  BOOST_TEST(loaded > 100u);  // springs are loaded, so the carry-over is tested
+  const std::vector<double> ds = w.cg.ds, wds = w.cw.ds;
+  const std::vector<index_t> pi = w.pairs.i, pj = w.pairs.j;
+  const PairForce* force = w.cg.force.data();
+  for (int k = 0; k < 3; ++k) {  // an odd count: the history ends in the scratch's buffer
+    rebuild_pairs(w);
+    BOOST_TEST(w.pairs.i == pi);
+    BOOST_TEST(w.pairs.j == pj);
+    BOOST_TEST(w.cg.force.data() == force);
+    BOOST_TEST(same_bits(w.cg.ds, ds));
+    BOOST_TEST(same_bits(w.cw.ds, wds));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(same_input_same_bits_on_one_and_two_threads) {
   // large enough that the loops run in parallel (parallel_worth)
   const Scene s = pile_scene(4000, 1.0);
