@@ -25,4 +25,13 @@ inline void resize_reusing(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
+// v = [first, last) (the running slots of a counting sort: its offsets but the last), the
+// storage grown the same way.
+template <class T, class It>
+inline void assign_range_reusing(std::vector<T>& v, It first, It last) {
+  const std::size_t n = std::size_t(last - first);
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.assign(first, last);
+}
+
 }  // namespace dem2d

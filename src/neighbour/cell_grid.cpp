@@ -34,8 +34,7 @@ void CellGrid::bin(const Grains& g, double skin) {
   }
   for (std::size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
   resize_reusing(id_, n); resize_reusing(x_, n); resize_reusing(y_, n); resize_reusing(r_, n);
-  resize_reusing(fill_, nc);
-  std::copy(start_.begin(), start_.end() - 1, fill_.begin());
+  assign_range_reusing(fill_, start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < n; ++k) {  // ascending k: each cell lists its grains in order
     const index_t s = fill_[cell_of_[k]]++;
     id_[s] = index_t(k); x_[s] = g.x[k]; y_[s] = g.y[k]; r_[s] = g.r[k];

@@ -34,8 +34,7 @@ struct PairList {
     assign_reusing(start, rows + 1, std::uint32_t{0});
     for (std::size_t p = 0; p < np; ++p) ++start[std::size_t(i[p]) + 1];
     for (std::size_t a = 0; a < rows; ++a) start[a + 1] += start[a];
-    resize_reusing(fill, rows);
-    std::copy(start.begin(), start.end() - 1, fill.begin());
+    assign_range_reusing(fill, start.begin(), start.end() - 1);
     resize_reusing(sj, np);
     for (std::size_t p = 0; p < np; ++p) sj[fill[i[p]]++] = j[p];
     for (std::size_t a = 0; a < rows; ++a)
@@ -78,8 +77,7 @@ struct GrainPairIndex {
     for (std::size_t p = 0; p < pl.size(); ++p) { ++offset[pl.i[p] + 1]; ++offset[pl.j[p] + 1]; }
     for (std::size_t g = 0; g < n_grains; ++g) offset[g + 1] += offset[g];
     resize_reusing(entry, offset[n_grains]);
-    resize_reusing(fill, n_grains);
-    std::copy(offset.begin(), offset.end() - 1, fill.begin());
+    assign_range_reusing(fill, offset.begin(), offset.end() - 1);
     for (std::size_t p = 0; p < pl.size(); ++p) {  // ascending p keeps each row sorted
       entry[fill[pl.i[p]]++] = std::uint32_t(p << 1);
       entry[fill[pl.j[p]]++] = std::uint32_t(p << 1 | 1u);

@@ -53,9 +53,11 @@ void rebuild_pairs(World& w) {
     resize_reusing(keys, a.size());
     for (std::size_t p = 0; p < a.size(); ++p) keys[p] = pair_key(a[p], b[p]);
   };
-  // grain-grain
-  keys_of(sc.old_keys, w.pairs.i, w.pairs.j);
-  sc.old_ds.swap(w.cg.ds);
+  // grain-grain (the old list matters only for its history)
+  if (hist) {
+    keys_of(sc.old_keys, w.pairs.i, w.pairs.j);
+    sc.old_ds.swap(w.cg.ds);
+  }
   if (w.method == NeighbourKind::all_pairs) find_pairs_all(w.g, w.skin, w.pairs);
   else if (w.method == NeighbourKind::cell_grid) w.grid.find_pairs(w.g, w.skin, w.pairs);
   // listed: the scene's pairs stay as they are
@@ -68,8 +70,10 @@ void rebuild_pairs(World& w) {
   index_pairs(w);
 
   // grain-wall: every grain within reach of a segment (the same scratch, now free)
-  keys_of(sc.old_keys, w.wgrain, w.wwall);
-  sc.old_wds.swap(w.cw.ds);
+  if (hist) {
+    keys_of(sc.old_keys, w.wgrain, w.wwall);
+    sc.old_wds.swap(w.cw.ds);
+  }
   w.wgrain.clear(); w.wwall.clear();
   const double reach_extra = (w.method == NeighbourKind::listed) ? 1e300 : w.skin;
   for (std::size_t k = 0; k < n; ++k) {
