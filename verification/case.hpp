@@ -1,5 +1,5 @@
 // A verification case: runs one analytic situation and compares quantities with their
-// reference (a formula or a GSL solution), each with a stated tolerance (brief, point 6).
+// reference (a formula or a GSL solution), each with a stated tolerance (docs/architecture.md).
 // Cases are named law_case; `dem2d verify` and the Boost.Test suite run the same functions.
 #pragma once
 #include <functional>

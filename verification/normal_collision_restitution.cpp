@@ -1,6 +1,6 @@
 // normal_collision_restitution: head-on collisions with the linear spring-dashpot (thesis
 // eq. 2.5), disk-disk (equal and unequal masses) and disk-wall, for damping ratios 0.05,
-// 0.3, 0.8 and 1.5. References (references.md): clipped force, Schwager and Poeschel,
+// 0.3, 0.8 and 1.5. References: clipped force, Schwager and Poeschel,
 // Granular Matter 9 (2007) 465, eq. 21: w t_c = pi - atan2(2 beta w, w^2 - beta^2) for
 // zeta < 1, t_c = ln((beta + W)/(beta - W))/W for zeta > 1, e = exp(-beta t_c); unclipped
 // force: t_c = pi/w, e = exp(-pi zeta/sqrt(1 - zeta^2)). Momentum of a pair: to round-off.
@@ -99,7 +99,7 @@ Case case_normal_collision_restitution() {
   return {"normal_collision_restitution",
           "Head-on collisions (disk-disk equal and unequal masses, disk-wall) with the linear spring-dashpot, "
           "damping ratios 0.05, 0.3, 0.8, 1.5, clipped and unclipped force: restitution, contact duration, momentum.",
-          "Schwager and Poeschel, Granular Matter 9 (2007) 465, eq. 21; references.md",
+          "Schwager and Poeschel, Granular Matter 9 (2007) 465, eq. 21; unclipped: the damped harmonic oscillator",
           run_case};
 }
 

@@ -1,7 +1,7 @@
 // normal_rest_on_plane: a disk released at rest just touching a horizontal wall under
 // gravity, linear spring-dashpot of thesis eq. 2.5 with the Table 3.2 normal parameters
 // (kn = 1.2e7, nu_n = 41.38, rho = 2600). While in contact the overlap obeys
-// m Dn'' + nu_n Dn' + kn Dn = m g, Dn(0) = Dn'(0) = 0, so (references.md)
+// m Dn'' + nu_n Dn' + kn Dn = m g (thesis eq. 2.21), Dn(0) = Dn'(0) = 0, so
 //   Dn(t) = (mg/kn) [1 - exp(-beta t)(cos wt + (beta/w) sin wt)],
 // beta = nu_n/(2m), w = sqrt(kn/m - beta^2): underdamped here (zeta = 0.033 for r = 2 mm,
 // 0.066 for r = 1 mm, checked in the code). The force Fn = m (g - Dn'') is
@@ -135,7 +135,7 @@ Case case_normal_rest_on_plane() {
   return {"normal_rest_on_plane",
           "Disk (r = 2 mm and 1 mm, Table 3.2 normal law) released at rest touching a horizontal wall under gravity: "
           "overlap history against the damped oscillation, first force minimum, clip never active, equilibrium mg/kn.",
-          "references.md (Normal contact); m Dn'' + nu_n Dn' + kn Dn = mg, thesis eq. 2.5",
+          "damped oscillator m Dn'' + nu_n Dn' + kn Dn = mg, thesis eq. 2.5 and 2.21",
           run_case};
 }
 

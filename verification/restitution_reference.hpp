@@ -1,6 +1,6 @@
 // Analytic restitution and contact duration of one linear spring-dashpot collision
-// (thesis eq. 2.5; references.md), the reference of normal_collision_restitution and of the
-// damping rows of the stability study.
+// (thesis eq. 2.5; Schwager and Poeschel 2007 for the clipped force), the reference of
+// normal_collision_restitution and of the damping rows of the stability study.
 #pragma once
 
 namespace dem2d::verify {

@@ -1,7 +1,7 @@
 // tangential_incline_onset: thesis 3.5.3, Fig. 3.13-3.15. One grain (r = 2 mm, Table 3.2,
 // rotation locked: translation only) rests on a plate (a wall segment) that turns about a
 // pivot under the grain at a constant angular speed until tan(beta) = mu_s, and is then held.
-// Stick-slip law (thesis eq. 3.5-3.8). References (references.md, thesis 3.5.3):
+// Stick-slip law (thesis eq. 3.5-3.8). References (thesis 3.5.3):
 //   - before the onset the friction force is the reaction to the driving component of the
 //     weight, Fs = P sin(beta), P = m g;
 //   - sliding starts when tan(beta) = mu_s;
@@ -148,7 +148,7 @@ Case case_tangential_incline_onset() {
   Case k{"tangential_incline_onset",
          "One grain (translation only) on a plate turned at 0.5 rad/s until tan(beta) = mu_s, then held, stick-slip "
          "law (Table 3.2): Fs = P sin(beta) before the onset, onset at tan(beta) = mu_s, steady sliding acceleration.",
-         "Thesis 3.5.3 and Fig. 3.14-3.15; references.md (friction on a tilted plane)",
+         "Thesis 3.5.3 and Fig. 3.14-3.15; a block on a tilted plane sticks while tan(beta) <= mu_s",
          run_case};
   return k;
 }

@@ -2,7 +2,8 @@
 // on a horizontal wall under gravity and is driven horizontally at V = 1e-5 m/s (x prescribed,
 // rotation locked, y free), with the stick-slip law (thesis eq. 3.5-3.8). The contact spring
 // loads at the rate V, so the friction force rises as Ks V t + nu_s V up to mu_s Fn, drops to
-// (2 mu_k - mu_s) Fn, and repeats (references.md, "Kinematically driven grain").
+// (2 mu_k - mu_s) Fn, and repeats with the displacement period 2 (mu_s - mu_k) Fn / Ks
+// (thesis 3.4 and Fig. 3.9).
 //
 // Start: the grain is placed at its equilibrium overlap m g / kn with vy = 0, so the normal
 // force is m g from the first step and no settling stage is needed (a settling stage would
@@ -11,7 +12,7 @@
 //
 // The dashpot offset: eq. 3.8 resets the spring only (Ds = Fs_min / Ks), so the stick that
 // follows a slip starts at Fs_min + nu_s V, not Fs_min. Over one tooth the spring therefore
-// travels (2 (mu_s - mu_k) Fn - nu_s V) / Ks, 1.0 % shorter than the references.md period
+// travels (2 (mu_s - mu_k) Fn - nu_s V) / Ks, 1.0 % shorter than the textbook period
 // 2 (mu_s - mu_k) Fn / Ks, and the tooth mean is mu_k Fn + nu_s V / 2. Both refinements are
 // derived here from the law as the thesis writes it; the rows state which one they use.
 #include "verification/case_support.hpp"
@@ -43,7 +44,7 @@ std::vector<Result> run_case(const Options& opt) {
   s.walls.push_back(wall("floor", Vec2(-0.01, 0.0), Vec2(0.01, 0.0), c));
 
   const double x_first = (mu_s * Fn - nu_s * V) / ks;                  // first rise, see above
-  const double period_ref = 2.0 * (mu_s - mu_k) * Fn / ks;              // references.md
+  const double period_ref = 2.0 * (mu_s - mu_k) * Fn / ks;              // the textbook period
   const double period_law = (2.0 * (mu_s - mu_k) * Fn - nu_s * V) / ks;  // with the dashpot offset
   // Run for the first rise and 20 teeth (8.3 ms simulated, 8000 steps at the default dt).
   s.stages = {stage("drive", (x_first + 20.5 * period_law) / V)};
@@ -130,7 +131,7 @@ std::vector<Result> run_case(const Options& opt) {
                                 true));
   out.push_back(Result::compare("tooth_period_mean", dt, period_sum / double(teeth), period_ref,
                                 nu_s * V / (ks * period_ref) + V * dt / period_ref, wall_s,
-                                "references.md 2 (mu_s - mu_k) Fn / Ks; tol: the dashpot offset nu_s V / Ks + one step"));
+                                "2 (mu_s - mu_k) Fn / Ks (thesis 3.4); tol: the dashpot offset nu_s V / Ks + one step"));
   // Mean over whole teeth (first slip to last slip): mu_k Fn (thesis 3.4), plus the dashpot
   // offset nu_s V / 2; the stick values are sampled once per step, which moves the mean by
   // at most half an increment.
@@ -156,7 +157,7 @@ Case case_tangential_stick_slip_driven() {
   Case k{"tangential_stick_slip_driven",
          "One grain driven at V = 1e-5 m/s on a wall, stick-slip law (Table 3.2): first rise to mu_s Fn, "
          "teeth between mu_s Fn and (2 mu_k - mu_s) Fn, stick slope Ks, period, mean mu_k Fn.",
-         "Thesis 3.5.1 and Fig. 3.9, eq. 3.5-3.8; references.md (kinematically driven grain)",
+         "Thesis 3.5.1 and Fig. 3.9, eq. 3.5-3.8",
          run_case};
   return k;
 }

@@ -6,7 +6,7 @@
 // grain-grain contacts (thesis eq. 4.7, 4.9) and F = Phi_xx/Phi_yy of their fabric (eq. 4.8)
 // are compared with
 //  - frictionless grains: K0 = F = cot^2(alpha), alpha the angle of the contact normals to
-//    the horizontal (thesis eq. 4.10-4.11, references.md), the same on loading and unloading;
+//    the horizontal (thesis 4.5.4, eq. 4.10-4.11), the same on loading and unloading;
 //  - every mu: a quasi-static reference, the static equilibrium of the same linear springs
 //    solved by Newton's method along the load path in small increments, with the contact's
 //    tangential spring integrated and capped at mu Fn as the visco-elastic law does (thesis
@@ -350,7 +350,7 @@ Case case_three_grain_k0() {
          "Symmetric three-grain assembly under an oedometric cycle 10-100-10 kPa (servo top plate, fixed smooth side "
          "walls): K0 and F of the grain-grain contacts equal cot^2(alpha) on one path without friction, and follow the "
          "quasi-static loop with mu = 0.02 and 0.4 (unloading K0 above loading K0).",
-         "thesis 4.5.3-4.5.5, eq. 4.7-4.11, Figs. 4.10-4.13; references.md",
+         "thesis 4.5.3-4.5.5, eq. 4.7-4.11, Figs. 4.10-4.13",
          run_case};
   return c;
 }

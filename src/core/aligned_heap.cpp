@@ -2,11 +2,8 @@
 // pair arrays (std::vector) start on one. glibc's malloc returns 16-byte alignment, and a large
 // block comes from mmap at 16 bytes past a page: every 64-byte AVX-512 load or store of the
 // step's per-grain loops (pack, kick-drift: simd_width 8, core/simd.hpp) then spanned two
-// cache lines. Measured (2026-12-14, 05:00): a kick-drift probe over 16 arrays of 18000
-// doubles took 40 us a step with the arrays from std::vector and 22-25 us with the same arrays
-// from aligned_alloc(64); dem2d bench one thread, alternated pairs against the same code
-// without this file: plain N 4500 -5 %, 72000 -3 %, two threads 18000 -7 %; thesis -1 to -3 %;
-// the same state_hash (alignment changes no arithmetic).
+// cache lines, and those loads and stores cost nearly twice as much (what it gained is in
+// reports/performance/history.md). Alignment changes no arithmetic: the same bits.
 // This replaces the global operator new / delete (C++17 [new.delete]: a program may define
 // them once); being in dem2d_lib, it is linked into every program that uses the library,
 // since they all call operator new. Smaller blocks keep malloc's own fast path; memory from

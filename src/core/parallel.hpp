@@ -6,17 +6,13 @@
 // body is reached through a reference, and as far as the compiler knows a store in the loop
 // may change it (a double stored through a pointer may be one of its captured doubles), so
 // it reloaded the captured values each iteration; a local copy whose address never escapes
-// keeps them in registers (callgrind, bench N 4500: 18 % fewer instructions per
-// one-thread step for the plain model, 13 % for the thesis model, the same bits).
+// keeps them in registers (fewer instructions per step, the same bits).
 //
-// Thread ranges follow each thread's measured speed (ThreadShares). The two vCPUs of the
-// machine this was written on do not run at the same speed when both work in one process
-// (2026-12-13, bench N 18000 plain, two threads bound to vCPUs {0},{1} and then {1},{0}: the
-// thread on vCPU 1 took 92 us for its half of the gather, the one on vCPU 0 50 us, whichever
-// thread sat where; two separate one-thread processes ran at full speed side by side). With
-// equal ranges every stage waits for the slower vCPU; so thread t gets a contiguous range of
-// grains in proportion to its speed over the stages of the earlier steps (TeamRanges), the
-// same range in every stage of a step. Which thread computes an index never changes a result:
+// Thread ranges follow each thread's measured speed (ThreadShares). Two threads of one process
+// need not run at the same speed (on a shared virtual machine one vCPU may be slower than the
+// other, whichever thread sits on it). With equal ranges every stage waits for the slower
+// thread; so thread t gets a contiguous range of grains in proportion to its speed over the
+// stages of the earlier steps (TeamRanges), the same range in every stage of a step. Which thread computes an index never changes a result:
 // each index writes only its own slots, and OR and max are exact in any order.
 #pragma once
 #include <algorithm>
@@ -91,10 +87,9 @@ class ThreadShares {
 // One split of [0, n) grains that every parallel stage of a step uses, so that a thread
 // packs, computes the pairs of (by their first grain), gathers and moves the same grains in
 // every stage and every step: their data stays in the caches of the core that last wrote it.
-// On the machine this was written on the two vCPUs are far apart (2026-12-14, a cache line
-// passed between two pinned threads: 250 ns one way, against some 10 ns for an L3 hit; each
-// vCPU has its own L3), and with a split per loop every step moved the lines between the
-// split points of different loops from one core to the other. The split follows the threads'
+// Two cores need not share a cache (a line passed between them can cost far more than a cache
+// hit), and with a split per loop every step would move the lines between the split points of
+// different loops from one core to the other. The split follows the threads'
 // speeds over all the stages of the earlier steps (ThreadShares).
 class TeamRanges {
  public:

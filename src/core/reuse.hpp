@@ -1,10 +1,9 @@
 // Arrays that are rebuilt again and again (the pair arrays and the scratch of a neighbour
 // rebuild) keep their storage and grow with headroom, so a rebuild writes into pages the
-// process already has. Fresh memory is dear here: on the machine this was written on (a VM,
-// 2026-12-14) the first touch of a page cost 11.3-11.6 us (64 MB mapped and touched page by
-// page: 185-190 ms; writing the same 64 MB again: 3 ms), and a rebuild at N 72000 spent
-// 15 ms of its 25-38 ms re-allocating the pair arrays, whose size creeps up from one rebuild
-// to the next, and touching them for the first time.
+// process already has. Fresh memory is dear: the first touch of a page is a page fault (on a
+// virtual machine several microseconds), and the pair arrays, whose size creeps up from one
+// rebuild to the next, would otherwise be re-allocated and touched afresh at each rebuild
+// (what it gained is in reports/performance/history.md).
 #pragma once
 #include <cstddef>
 #include <vector>

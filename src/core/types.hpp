@@ -13,7 +13,7 @@ using index_t = std::int32_t;
 
 constexpr double pi = 3.14159265358979323846;
 
-// An error meant for a person: names what was wrong and what was expected (brief, point 7).
+// An error meant for a person: names what was wrong and what was expected (docs/scenes.md shows the messages).
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -15,7 +15,7 @@ Mat2 fabric_tensor(const std::vector<ContactRecord>& contacts, bool include_wall
 double anisotropy_ratio(const Mat2& phi);
 
 // Satake anisotropy a = 2 (Phi_1 - Phi_2) from the principal values of Phi, the amplitude of
-// E(theta) = (1/2 pi)[1 + a cos 2(theta - theta_a)] (references.md).
+// E(theta) = (1/2 pi)[1 + a cos 2(theta - theta_a)] (Satake 1982).
 double fabric_anisotropy(const Mat2& phi);
 
 }  // namespace dem2d::measure

@@ -11,9 +11,9 @@ namespace dem2d::measure {
 // sigma_ij = (1/A) sum f_i l_j, with f_c the force exerted BY i ON j (for a wall contact, by
 // the grain on the wall) and l_c the branch vector. Compression positive. Grain-grain contacts
 // are counted once with the full branch; wall contacts through their branch from the grain
-// centre to the contact point (references.md). For a set of grains in force and moment
-// balance the sum then equals the boundary term sum_wall x_c (x) f_c, so the average over the
-// wall-enclosed area equals the wall tractions.
+// centre to the contact point (the Love-Weber sum over each grain's contacts). For a set of
+// grains in force and moment balance the sum then equals the boundary term
+// sum_wall x_c (x) f_c, so the average over the wall-enclosed area equals the wall tractions.
 // symmetrise=true returns (sigma + sigma^T)/2 (needed when rolling torques act).
 // Throws InputError if area <= 0.
 Mat2 average_stress(const std::vector<ContactRecord>& contacts, double area,

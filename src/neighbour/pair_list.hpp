@@ -1,6 +1,6 @@
 // Candidate pairs found by a neighbour search, sorted by (i, j) with i < j, so that every
 // search strategy gives the same list in the same order and the forces come out bit for bit
-// the same (issue 2: all pairs and the grid must agree exactly).
+// the same (all pairs and the grid must agree exactly: docs/architecture.md, Determinism).
 #pragma once
 #include "core/reuse.hpp"
 #include "core/types.hpp"

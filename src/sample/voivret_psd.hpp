@@ -1,6 +1,7 @@
 // Grain size distribution of Voivret et al. 2007 (Phys. Rev. E 76, 021301) and its sampling
-// (Radjai and Dubois 2011, eq. 5.15-5.24; /work/shared/references.md). The thesis sizes its
-// samples with it, d in [1, 2] mm (thesis 3.4, Fig. 3.16). Diameters in metres.
+// (Radjai and Dubois 2011, Discrete-Element Modeling of Granular Materials, eq. 5.15-5.24).
+// The thesis sizes its samples with it, d in [1, 2] mm (thesis 3.4, Fig. 3.16). Diameters in
+// metres.
 #pragma once
 #include <utility>
 #include <vector>

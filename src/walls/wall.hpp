@@ -1,6 +1,6 @@
 // A straight wall segment with end caps. Grains touch it on either side: the contact normal
 // points from the grain centre to the closest point of the segment, so an end point acts as
-// a cap of zero radius (issue 2).
+// a cap of zero radius: the normal turns continuously as a grain passes the end.
 #pragma once
 #include "contact/contact_params.hpp"
 #include "core/types.hpp"

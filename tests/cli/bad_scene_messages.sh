@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A bad scene exits non-zero with a message naming the key (issue 2). Args: dem2d, source dir.
+# A bad scene exits non-zero with a message naming the key (docs/scenes.md). Args: dem2d, source dir.
 set -u
 exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The biaxial study at smoke size (issue 6): runs `dem2d reproduce biaxial --size smoke` into a
+# The biaxial study at smoke size (thesis 3.7): runs `dem2d reproduce biaxial --size smoke` into a
 # temporary folder and checks, from the summary.json it wrote, the qualitative shape of a
 # dense sand that the program itself asserts: for every confinement a peak of q at least 10 %
 # above the residual mean, contraction (volumetric strain below -1e-4, dilation positive)

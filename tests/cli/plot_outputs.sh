@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # dem2d prepare writes a sample; dem2d plot draws every picture from it and from a run
-# output that reads the sample through grains.file (issue 4). Args: dem2d, source dir.
+# output that reads the sample through grains.file. Args: dem2d, source dir.
 set -u
 exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT

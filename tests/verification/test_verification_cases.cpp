@@ -20,7 +20,7 @@ std::vector<std::string> case_names() {
 BOOST_AUTO_TEST_SUITE(verification)
 
 BOOST_AUTO_TEST_CASE(every_case_is_present) {
-  // the suite promised by issue 3: nine cases
+  // the nine cases of verification/all_cases.cpp: a case lost from the link fails here
   BOOST_TEST(all_cases().size() == 9u);
 }
 

@@ -1,5 +1,5 @@
 #!/bin/bash
-# dem2d beside LAMMPS in the same run, on the identical pile (issue 5).
+# dem2d beside LAMMPS in the same run, on the identical pile (docs/performance.md).
 #
 # Prepares the peers' benchmark piles with the peers' own inputs (../shared/peers: gen_init.py +
 # lammps/in.prep), then times LAMMPS and dem2d alternately (A B A B ...) on each pile:
