@@ -7,7 +7,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -O3 without -ffast-math: results must be reproducible bit for bit (brief, point 4).
+# -O3 without -ffast-math: results must be reproducible bit for bit (docs/architecture.md).
 # The pair loop takes simd_width contacts at once (core/simd.hpp): 8 with AVX-512 (x86-64-v4),
 # 4 with AVX2 (x86-64-v3), else 2 (SSE2), the widest the building machine has. No FMA
 # anywhere, so each lane does the scalar code's operations exactly and every width gives the
@@ -48,7 +48,7 @@ find_package(OpenMP REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(tomlplusplus QUIET)
 
-# Version and commit are written into every output file (issue 2: attributes).
+# Version and commit are written into every output file (as HDF5 attributes).
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DEM2D_GIT_COMMIT
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
