@@ -8,6 +8,7 @@
 #include "world/step.hpp"
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
 #include <omp.h>
@@ -61,9 +62,32 @@ void add_bench(CLI::App& app) {
   sub->add_option("--order", a->order, "grid (default: the grains renumbered strip by strip along the grid, the same pile) | "
                                       "file (as numbered in the file or made)")->check(CLI::IsMember({"grid", "file"}));
   sub->add_flag("--json", a->json, "print one JSON object");
-  sub->callback([a]() {
+  sub->callback([a, sub]() {
+    // The arguments and the pile are checked as `dem2d run` checks a scene: a figure printed
+    // from a bad input would look like a measurement.
+    if (a->threads < 1) throw InputError(fmt::format("bench: --threads {}: expected a whole number >= 1", a->threads));
+    if (a->steps < 1) throw InputError(fmt::format("bench: --steps {}: expected a whole number >= 1", a->steps));
+    if (a->settle < 0) throw InputError(fmt::format("bench: --settle {}: expected a whole number >= 0", a->settle));
+    if (!a->from.empty() && sub->count("--n"))
+      throw InputError("bench: --n makes a pile, --from reads one: give one of them");
+    if (a->from.empty() && (a->n < 2 || a->n > 10000000))
+      throw InputError(fmt::format("bench: --n {}: expected a whole number of grains from 2 to 10000000", a->n));
     omp_set_num_threads(a->threads);
     bench::PileConfig cfg = a->from.empty() ? bench::make_rows(a->n, 1) : bench::read_lammps_data(a->from);
+    if (!a->from.empty()) {
+      if (cfg.x.size() < 2)
+        throw InputError(fmt::format("bench: '{}': {} atoms read; expected a LAMMPS data file with an 'Atoms' section "
+                                     "of at least 2 lines 'id type diameter density x y z'",
+                                     a->from, cfg.x.size()));
+      for (std::size_t k = 0; k < cfg.x.size(); ++k)
+        if (!std::isfinite(cfg.x[k]) || !std::isfinite(cfg.y[k]) || !(cfg.d[k] > 0 && std::isfinite(cfg.d[k])))
+          throw InputError(fmt::format("bench: '{}': atom {} has x = {}, y = {}, diameter = {}; expected finite "
+                                       "numbers and a diameter > 0",
+                                       a->from, k + 1, cfg.x[k], cfg.y[k], cfg.d[k]));
+      if (!(cfg.rho > 0 && std::isfinite(cfg.rho)) || !(cfg.width > 0 && std::isfinite(cfg.width)))
+        throw InputError(fmt::format("bench: '{}': density {} and box width {}: expected finite numbers > 0", a->from,
+                                     cfg.rho, cfg.width));
+    }
     if (a->order == "grid") bench::order_along_grid(cfg);
     const auto model = a->model == "plain" ? bench::BenchModel::plain : bench::BenchModel::thesis;
     const bool sphere = a->mass == "sphere" || (a->mass == "auto" && !a->from.empty());
@@ -89,6 +113,7 @@ void add_bench(CLI::App& app) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     const double n = double(w.n_grains());
+    if (!(wall > 0)) throw InputError(fmt::format("bench: {} steps took no measurable time; give more --steps", a->steps));
     const double ns = wall * 1e9 / (n * double(a->steps));
     const double cpp = 2.0 * double(w.count_contacts()) / n;
     const double rss_mb = double(ru.ru_maxrss) / 1024.0;

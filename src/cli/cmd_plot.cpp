@@ -49,19 +49,27 @@ SnapshotData read_snapshot(const std::string& path, int index) {
     if (!f.exists(s.group + "/" + d))
       throw InputError(fmt::format("plot: '{}': {} has no dataset '{}'", path, s.group, d));
   Grains& g = s.g;
+  // Every array is checked against the one it goes with before any index is used.
   g.x = f.read_doubles(s.group + "/x");
-  g.y = f.read_doubles(s.group + "/y");
-  g.r = f.read_doubles(s.group + "/r");
   const std::size_t n = g.x.size();
-  if (g.y.size() != n || g.r.size() != n)
-    throw InputError(fmt::format("plot: '{}': {} x, y, r have different lengths", path, s.group));
-  g.rot_accum = f.exists(s.group + "/rot_accum") ? f.read_doubles(s.group + "/rot_accum") : std::vector<double>(n, 0.0);
+  const std::string per_grain = "one per grain, as " + s.group + "/x";
+  g.y = h5::read_doubles_n(f, s.group + "/y", n, per_grain);
+  g.r = h5::read_doubles_n(f, s.group + "/r", n, per_grain);
+  g.rot_accum = f.exists(s.group + "/rot_accum") ? h5::read_doubles_n(f, s.group + "/rot_accum", n, per_grain)
+                                                 : std::vector<double>(n, 0.0);
+  for (const char* d : {"x", "y", "r"}) h5::require_finite(f, s.group + "/" + d, d[0] == 'x' ? g.x : d[0] == 'y' ? g.y : g.r);
   const std::string cb = s.group + "/contacts";
   if (f.exists(cb + "/i")) {
-    const auto ci = f.read_ints(cb + "/i"), cj = f.read_ints(cb + "/j");
-    const auto fn = f.read_doubles(cb + "/fn"), ft = f.read_doubles(cb + "/ft");
-    const auto nx = f.read_doubles(cb + "/nx"), ny = f.read_doubles(cb + "/ny");
-    const auto px = f.read_doubles(cb + "/px"), py = f.read_doubles(cb + "/py");
+    for (const char* d : {"j", "fn", "ft", "nx", "ny", "px", "py"})
+      if (!f.exists(cb + "/" + d))
+        throw InputError(fmt::format("plot: '{}': {} has contacts/i but no dataset contacts/{}", path, s.group, d));
+    const auto ci = f.read_ints(cb + "/i");
+    const std::size_t nc = ci.size();
+    const std::string per_contact = "one per contact, as " + cb + "/i";
+    const auto cj = h5::read_ints_n(f, cb + "/j", nc, per_contact);
+    const auto fn = h5::read_doubles_n(f, cb + "/fn", nc, per_contact), ft = h5::read_doubles_n(f, cb + "/ft", nc, per_contact);
+    const auto nx = h5::read_doubles_n(f, cb + "/nx", nc, per_contact), ny = h5::read_doubles_n(f, cb + "/ny", nc, per_contact);
+    const auto px = h5::read_doubles_n(f, cb + "/px", nc, per_contact), py = h5::read_doubles_n(f, cb + "/py", nc, per_contact);
     for (std::size_t c = 0; c < ci.size(); ++c) {
       ContactRecord r;
       r.i = index_t(ci[c]); r.j = index_t(cj[c]);
@@ -77,8 +85,12 @@ SnapshotData read_snapshot(const std::string& path, int index) {
     }
   }
   if (f.exists(s.group + "/wall_a") && f.exists(s.group + "/wall_b")) {
-    const auto wa = f.read_doubles(s.group + "/wall_a"), wb = f.read_doubles(s.group + "/wall_b");
-    for (std::size_t k2 = 0; k2 + 1 < wa.size() && k2 + 1 < wb.size(); k2 += 2)
+    const auto wa = f.read_doubles(s.group + "/wall_a");
+    if (wa.size() % 2 != 0)
+      throw InputError(fmt::format("plot: '{}': dataset '{}/wall_a' has {} values, expected 2 per wall (x, y)", path,
+                                   s.group, wa.size()));
+    const auto wb = h5::read_doubles_n(f, s.group + "/wall_b", wa.size(), "2 per wall, as " + s.group + "/wall_a");
+    for (std::size_t k2 = 0; k2 + 1 < wa.size(); k2 += 2)
       s.walls.push_back({Vec2(wa[k2], wa[k2 + 1]), Vec2(wb[k2], wb[k2 + 1])});
   }
   return s;

@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -61,6 +62,10 @@ std::string with_reason(const std::string& msg) {
 
 // HDF5 prints its error stack to stderr by default; we report through InputError instead.
 void silence_hdf5() {
+  // No cleanup of the library at exit: after a refused write (disk full) its own close of a
+  // file it could not flush crashes the process; every File is closed by its destructor.
+  static const bool no_atexit = (H5dont_atexit(), true);
+  (void)no_atexit;
   H5open();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
@@ -171,6 +176,15 @@ File File::open_(const std::string& path, bool read_only) {
   return File(fid, path, read_only);
 }
 
+File File::create_in_memory(const std::string& name) {
+  silence_hdf5();
+  Hid fapl(make_fapl(), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), 1 << 20, 0);  // no backing store: nothing reaches the disk
+  const hid_t fid = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+  if (fid < 0) throw InputError(with_reason("cannot create the in-memory file '" + name + "'"));
+  return File(fid, name, false);
+}
+
 File File::open_rw(const std::string& path) { return open_(path, false); }
 File File::open_ro(const std::string& path) { return open_(path, true); }
 
@@ -202,7 +216,7 @@ void File::close_() noexcept {
   if (fid_ < 0) return;
   // A destructor cannot throw, but lost rows must not go unnoticed: say so on stderr.
   try {
-    if (!read_only_)
+    if (!read_only_ && !write_failed_)
       for (auto& [p, b] : series_) write_pending_(p, b);
   } catch (const std::exception& e) {
     std::cerr << "dem2d: closing '" << path_ << "': " << e.what() << "\n";
@@ -217,6 +231,11 @@ const std::string& File::path() const { return path_; }
 
 void File::fail_(const std::string& what) const {
   throw InputError(with_reason("'" + path_ + "': " + what));
+}
+
+void File::fail_write_(const std::string& what) const {
+  write_failed_ = true;
+  throw WriteError(with_reason("'" + path_ + "': " + what));
 }
 
 void File::require_writable_(const std::string& what) const {
@@ -260,7 +279,7 @@ void File::ensure_group(const std::string& path) {
         fail_("cannot create group '" + p + "': '" + prefix + "' exists and is not a group");
     } else {
       Hid g(H5Gcreate2(fid_, prefix.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      if (!g.ok()) fail_("cannot create group '" + prefix + "'");
+      if (!g.ok()) fail_write_("cannot create group '" + prefix + "'");
     }
     if (k == std::string::npos) return;
   }
@@ -305,7 +324,15 @@ void File::remove(const std::string& path) {
   if (p == "/") fail_("cannot remove the root group");
   if (!exists(p)) return;
   forget_series_under_(p);  // buffered rows of a removed series have nowhere to go
-  if (H5Ldelete(fid_, p.c_str(), H5P_DEFAULT) < 0) fail_("cannot remove '" + p + "'");
+  if (H5Ldelete(fid_, p.c_str(), H5P_DEFAULT) < 0) fail_write_("cannot remove '" + p + "'");
+}
+
+void File::move(const std::string& from, const std::string& to) {
+  require_writable_("move '" + from + "'");
+  const std::string a = norm(from), b = norm(to);
+  if (!exists(a)) fail_("no object '" + a + "' to move");
+  if (H5Lmove(fid_, a.c_str(), fid_, b.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+    fail_write_("cannot move '" + a + "' to '" + b + "'");
 }
 
 // ------------------------------------------------------------------ attributes
@@ -330,7 +357,7 @@ void File::set_attr(const std::string& obj, const std::string& name, double v) {
   Hid o(open_obj_(obj), H5Oclose);
   Hid s(H5Screate(H5S_SCALAR), H5Sclose);
   put_attr(o.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s.get(), &v,
-           [&](const std::string& m) { fail_(m + " on '" + norm(obj) + "'"); });
+           [&](const std::string& m) { fail_write_(m + " on '" + norm(obj) + "'"); });
 }
 
 void File::set_attr(const std::string& obj, const std::string& name, long long v) {
@@ -338,7 +365,7 @@ void File::set_attr(const std::string& obj, const std::string& name, long long v
   Hid o(open_obj_(obj), H5Oclose);
   Hid s(H5Screate(H5S_SCALAR), H5Sclose);
   put_attr(o.get(), name, H5T_STD_I64LE, H5T_NATIVE_LLONG, s.get(), &v,
-           [&](const std::string& m) { fail_(m + " on '" + norm(obj) + "'"); });
+           [&](const std::string& m) { fail_write_(m + " on '" + norm(obj) + "'"); });
 }
 
 void File::set_attr(const std::string& obj, const std::string& name, const std::string& v) {
@@ -351,7 +378,7 @@ void File::set_attr(const std::string& obj, const std::string& name, const std::
   H5Tset_cset(t.get(), H5T_CSET_UTF8);
   const char* c = v.c_str();
   put_attr(o.get(), name, t.get(), t.get(), s.get(), &c,
-           [&](const std::string& m) { fail_(m + " on '" + norm(obj) + "'"); });
+           [&](const std::string& m) { fail_write_(m + " on '" + norm(obj) + "'"); });
 }
 
 void File::set_attr(const std::string& obj, const std::string& name, const std::vector<double>& v) {
@@ -361,7 +388,7 @@ void File::set_attr(const std::string& obj, const std::string& name, const std::
   Hid s(v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, &n, nullptr), H5Sclose);
   put_attr(o.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s.get(),
            v.empty() ? nullptr : v.data(),
-           [&](const std::string& m) { fail_(m + " on '" + norm(obj) + "'"); });
+           [&](const std::string& m) { fail_write_(m + " on '" + norm(obj) + "'"); });
 }
 
 bool File::has_attr(const std::string& obj, const std::string& name) const {
@@ -490,7 +517,7 @@ std::vector<std::string> File::attr_names(const std::string& obj) const {
 void File::prepare_dataset_path_(const std::string& p) {
   if (p == "/") fail_("cannot write a dataset at the root '/'");
   forget_series_under_(p);
-  if (exists(p) && H5Ldelete(fid_, p.c_str(), H5P_DEFAULT) < 0) fail_("cannot replace '" + p + "'");
+  if (exists(p) && H5Ldelete(fid_, p.c_str(), H5P_DEFAULT) < 0) fail_write_("cannot replace '" + p + "'");
   ensure_group(parent_of(p));
 }
 
@@ -509,9 +536,9 @@ void File::write_impl_(const std::string& path, const std::vector<T>& v, std::si
   Hid s(cols == 1 ? H5Screate_simple(1, d1, nullptr) : H5Screate_simple(2, d, nullptr), H5Sclose);
   Hid ds(H5Dcreate2(fid_, p.c_str(), file_type, s.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
          H5Dclose);
-  if (!ds.ok()) fail_("cannot create dataset '" + p + "'");
+  if (!ds.ok()) fail_write_("cannot create dataset '" + p + "'");
   if (!v.empty() && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    fail_("cannot write dataset '" + p + "'");
+    fail_write_("cannot write dataset '" + p + "'");
 }
 
 void File::write(const std::string& path, const std::vector<double>& v, std::size_t cols) {
@@ -624,7 +651,7 @@ void File::series_create(const std::string& path, const std::vector<std::string>
   H5Pset_chunk(dcpl.get(), 2, chunk);
   Hid ds(H5Dcreate2(fid_, p.c_str(), H5T_IEEE_F64LE, s.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
          H5Dclose);
-  if (!ds.ok()) fail_("cannot create series '" + p + "'");
+  if (!ds.ok()) fail_write_("cannot create series '" + p + "'");
   set_attr(p, "columns", joined);
   SeriesBuf b;
   b.ncols = ncols;
@@ -650,16 +677,16 @@ void File::write_pending_(const std::string& p, SeriesBuf& b) const {
   if (b.pending.empty()) return;
   const hsize_t rows = b.pending.size() / b.ncols;
   Hid ds(H5Dopen2(fid_, p.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!ds.ok()) fail_("cannot open series '" + p + "' to write " + std::to_string(rows) + " rows");
+  if (!ds.ok()) fail_write_("cannot open series '" + p + "' to write " + std::to_string(rows) + " rows");
   const hsize_t newd[2] = {b.rows_on_disk + rows, b.ncols};
-  if (H5Dset_extent(ds.get(), newd) < 0) fail_("cannot extend series '" + p + "'");
+  if (H5Dset_extent(ds.get(), newd) < 0) fail_write_("cannot extend series '" + p + "'");
   Hid fs(H5Dget_space(ds.get()), H5Sclose);
   const hsize_t start[2] = {b.rows_on_disk, 0};
   const hsize_t count[2] = {rows, b.ncols};
   H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
   Hid ms(H5Screate_simple(2, count, nullptr), H5Sclose);
   if (H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, b.pending.data()) < 0)
-    fail_("cannot write " + std::to_string(rows) + " rows to series '" + p + "'");
+    fail_write_("cannot write " + std::to_string(rows) + " rows to series '" + p + "'");
   b.rows_on_disk += rows;
   b.pending.clear();
 }
@@ -708,7 +735,7 @@ void File::series_truncate(const std::string& path, std::size_t rows) {
   Hid ds(H5Dopen2(fid_, p.c_str(), H5P_DEFAULT), H5Dclose);
   const hsize_t newd[2] = {rows, b.ncols};
   if (!ds.ok() || H5Dset_extent(ds.get(), newd) < 0)
-    fail_("cannot truncate series '" + p + "' to " + std::to_string(rows) + " rows");
+    fail_write_("cannot truncate series '" + p + "' to " + std::to_string(rows) + " rows");
   b.rows_on_disk = rows;
 }
 
@@ -719,7 +746,7 @@ std::vector<std::string> File::series_columns(const std::string& path) const {
 void File::flush() {
   if (fid_ < 0 || read_only_) return;
   for (auto& [p, b] : series_) write_pending_(p, b);
-  if (H5Fflush(fid_, H5F_SCOPE_GLOBAL) < 0) fail_("cannot flush");
+  if (H5Fflush(fid_, H5F_SCOPE_GLOBAL) < 0) fail_write_("cannot flush");
 }
 
 #undef DEM2D_OPEN_DATASET
@@ -756,6 +783,38 @@ Series read_series(const File& f, const std::string& path) {
     s.rows[i].assign(v.begin() + static_cast<std::ptrdiff_t>(i * d[1]),
                      v.begin() + static_cast<std::ptrdiff_t>((i + 1) * d[1]));
   return s;
+}
+
+namespace {
+template <class T>
+void require_length(const File& f, const std::string& path, const std::vector<T>& v, std::size_t n,
+                    const std::string& per_what) {
+  if (v.size() != n)
+    throw InputError("'" + f.path() + "': dataset '" + norm(path) + "' has " + std::to_string(v.size()) +
+                     " values, expected " + std::to_string(n) + " (" + per_what + ")");
+}
+}  // namespace
+
+std::vector<double> read_doubles_n(const File& f, const std::string& path, std::size_t n,
+                                   const std::string& per_what) {
+  auto v = f.read_doubles(path);
+  require_length(f, path, v, n, per_what);
+  return v;
+}
+
+std::vector<std::int64_t> read_ints_n(const File& f, const std::string& path, std::size_t n,
+                                      const std::string& per_what) {
+  auto v = f.read_ints(path);
+  require_length(f, path, v, n, per_what);
+  return v;
+}
+
+void require_finite(const File& f, const std::string& path, const std::vector<double>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]))
+      throw InputError("'" + f.path() + "': dataset '" + norm(path) + "' holds " +
+                       (std::isnan(v[k]) ? std::string("NaN") : std::string(v[k] > 0 ? "inf" : "-inf")) +
+                       " at index " + std::to_string(k) + "; every value must be a finite number");
 }
 
 }  // namespace dem2d::h5

@@ -16,6 +16,7 @@
 //
 // Not thread-safe (the Debian serial HDF5 library is not): use a File from one thread.
 #pragma once
+#include "core/types.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -33,6 +34,8 @@ class File {
   static File open_rw(const std::string& path);
   // Read-only; a missing file gives InputError "cannot open 'path': no such file".
   static File open_ro(const std::string& path);
+  // A file in memory only (nothing on disk), e.g. to lay out data for a comparison.
+  static File create_in_memory(const std::string& name);
 
   File(File&&) noexcept;
   File& operator=(File&&) noexcept;
@@ -48,6 +51,7 @@ class File {
   void ensure_group(const std::string& path);  // creates parents as needed
   std::vector<std::string> children(const std::string& group) const;  // sorted names
   void remove(const std::string& path);  // unlink if it exists; later writes reuse the space
+  void move(const std::string& from, const std::string& to);  // rename a link (H5Lmove)
 
   // --- attributes on a group or dataset ("/" is the root); overwritten if present.
   void set_attr(const std::string& obj, const std::string& name, double v);
@@ -105,6 +109,7 @@ class File {
   static File open_(const std::string& path, bool read_only);
   void close_() noexcept;
   [[noreturn]] void fail_(const std::string& what) const;
+  [[noreturn]] void fail_write_(const std::string& what) const;  // throws WriteError
   std::int64_t open_obj_(const std::string& obj) const;
   void prepare_dataset_path_(const std::string& p);
   void require_writable_(const std::string& what) const;
@@ -119,6 +124,7 @@ class File {
   std::int64_t fid_ = -1;  // hid_t (int64_t since 1.10), kept out of the header with hdf5.h
   std::string path_;
   bool read_only_ = true;
+  mutable bool write_failed_ = false;  // after a refused write, close() writes nothing more
   // Buffers are caches of data that belong in the file, so const readers may write them out.
   mutable std::map<std::string, SeriesBuf> series_;
 };
@@ -131,5 +137,22 @@ struct Series {
   std::vector<double> column(const std::string& name) const;
 };
 Series read_series(const File& f, const std::string& path);
+
+// Readers of input files (samples, checkpoints, pictures) check every length before an index
+// is used: a dataset whose length differs from the data it goes with is refused with
+// InputError "'file': dataset '/p' has 12 values, expected 10 (one per grain)".
+std::vector<double> read_doubles_n(const File& f, const std::string& path, std::size_t n,
+                                   const std::string& per_what);
+std::vector<std::int64_t> read_ints_n(const File& f, const std::string& path, std::size_t n,
+                                      const std::string& per_what);
+// Refuses a NaN or an infinity, naming the file, the dataset, the first index and the value.
+void require_finite(const File& f, const std::string& path, const std::vector<double>& v);
+
+// A write that HDF5 refused (disk full, quota, I/O error): the run cannot go on, but what was
+// flushed before stays readable. Distinct from InputError so that `dem2d run` ends as a
+// stopped run (exit 3), not as a bad input.
+struct WriteError : InputError {
+  using InputError::InputError;
+};
 
 }  // namespace dem2d::h5

@@ -1,4 +1,5 @@
 #include "run/probes.hpp"
+#include "run/step_count.hpp"
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -22,7 +23,7 @@ std::vector<Probe> make_probes(const Scene& s, const World& w) {
     Probe p;
     p.spec = ps;
     const double every = ps.every > 0 ? ps.every : s.output.every;
-    p.every_steps = every > 0 ? std::max(1LL, (long long)std::llround(every / w.dt)) : 1;
+    p.every_steps = every > 0 ? steps_of(every, w.dt, ps.every > 0 ? "probes." + ps.name + ".every" : "output.every") : 1;
     p.columns = probe_columns(ps.kind);
     auto check_grain = [&](index_t g) {
       if (g < 0 || std::size_t(g) >= w.n_grains())

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "run/step_count.hpp"
 #include "scene/scene_toml.hpp"
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
@@ -8,8 +9,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fmt/format.h>
 #include <omp.h>
+#include <sys/statvfs.h>
 
 namespace dem2d {
 
@@ -28,11 +31,33 @@ bool stop_requested() { return g_stop.load(); }
 Simulation::Simulation(Scene scene, RunOptions opt) : scene_(std::move(scene)), opt_(std::move(opt)) {
   world_ = build_world(scene_, &report_);
   probes_ = make_probes(scene_, world_);
+  inputs_hash_ = inputs_hash();
   if (opt_.checkpoint_every < 0) opt_.checkpoint_every = scene_.output.checkpoint_every;
   if (opt_.out_file.empty()) opt_.out_file = scene_.output.file;
+  // Every interval as a step count, checked once here (run/step_count.hpp).
   if (opt_.checkpoint_every > 0)
-    next_checkpoint_step_ = std::max(1LL, (long long)std::llround(opt_.checkpoint_every / world_.dt));
-  if (opt_.write_file) open_output(true);
+    next_checkpoint_step_ = steps_of(opt_.checkpoint_every, world_.dt, "output.checkpoint_every (or --checkpoint-every)");
+  if (scene_.output.snapshot_every > 0) steps_of(scene_.output.snapshot_every, world_.dt, "output.snapshot_every");
+  for (const auto& st : scene_.stages) {
+    const std::string key = scene_.stages.size() == 1 && st.name == "stage1" ? "duration" : "stages." + st.name + ".duration";
+    stage_steps_.push_back(steps_of(st.end.duration, world_.dt, key, 0));
+    if (st.end.max_duration > 0) steps_of(st.end.max_duration, world_.dt, "stages." + st.name + ".until.max_duration", 0);
+  }
+  final_file_ = opt_.out_file;
+  if (opt_.write_file) {
+    // An output never replaces an input, nor an existing output unless asked; it is written
+    // as '<out>.partial' and renamed at the end (run/output_file.hpp, docs/running.md).
+    refuse_output_over_inputs(final_file_, {{"the scene file", scene_.source_file},
+                                            {"the grains.file sample", scene_.grains.snapshot_file}});
+    lock_ = OutputLock(final_file_);
+    std::error_code ec;
+    if (!opt_.overwrite && std::filesystem::exists(final_file_, ec))
+      throw InputError(fmt::format("output '{}' exists; give --overwrite to replace it (the old file stays until the "
+                                   "new run ends), or another --out",
+                                   final_file_));
+    opt_.out_file = partial_path(final_file_);
+    open_output(true);
+  }
 }
 
 void Simulation::open_output(bool fresh) {
@@ -52,6 +77,9 @@ void Simulation::open_output(bool fresh) {
     f.set_attr("/", "dt_limiting_oscillator", report_.time_step.limiting);
     f.set_attr("/", "neighbour", report_.neighbour);
     f.set_attr("/", "n_grains", (long long)world_.n_grains());
+    // 0 until the last stage ends: an interrupted or failed run's file says so
+    f.set_attr("/", "complete", 0LL);
+    f.set_attr("/", "inputs_hash", fmt::format("{:016x}", inputs_hash_));
     f.set_attr("/", "threads", (long long)omp_get_max_threads());
     f.ensure_group("/parameters");
     for (const auto& [k, v] : scene_.flat_parameters) f.set_attr("/parameters", k, v);
@@ -61,8 +89,28 @@ void Simulation::open_output(bool fresh) {
   }
 }
 
+// A write that fails halfway (disk full) can leave HDF5's metadata half on disk and the file
+// unreadable, so the run stops before a write while the disk still holds room for it and for
+// closing the file: a reserve of 1 MiB plus twice what a snapshot and a checkpoint take.
+void Simulation::check_disk_space() {
+  if (!out_) return;
+  struct statvfs sv {};
+  const std::string dir = std::filesystem::path(opt_.out_file).parent_path().string();
+  if (::statvfs(dir.empty() ? "." : dir.c_str(), &sv) != 0) return;
+  const double free_bytes = double(sv.f_bavail) * double(sv.f_frsize);
+  const double per_state = 8.0 * (40.0 * double(world_.n_grains()) + 16.0 * double(world_.pairs.size()) +
+                                  16.0 * double(world_.wgrain.size()) + 40.0 * double(world_.walls.size()));
+  const double need = 1048576.0 + 2.0 * per_state + 65536.0 * double(probes_.size());
+  if (free_bytes < need)
+    throw h5::WriteError(fmt::format("'{}': only {:.0f} bytes are free on its disk, and the next snapshot or "
+                                     "checkpoint with the file's closing needs about {:.0f}; the run stops before a "
+                                     "write could fail halfway",
+                                     opt_.out_file, free_bytes, need));
+}
+
 void Simulation::write_snapshot() {
   if (!out_) return;
+  check_disk_space();
   auto& f = *out_;
   const World& w = world_;
   const std::string base = fmt::format("/snapshots/{:06d}", snapshots_);
@@ -97,12 +145,93 @@ void Simulation::write_snapshot() {
   f.flush();
 }
 
-// Everything the next step reads, so a resumed run gives the same bits (issue 2).
+namespace {
+
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  return h;
+}
+constexpr std::uint64_t kFnvBasis = 1469598103934665603ull;
+
+// FNV-1a over a checkpoint group as stored: every attribute but the checksum and every
+// dataset, by name and value. Data written into space that an older checkpoint still names
+// on disk (HDF5 reuses freed space) changes it, so such a checkpoint is refused on resume.
+std::string group_checksum(const h5::File& f, const std::string& c) {
+  std::uint64_t h = kFnvBasis;
+  for (const auto& a : f.attr_names(c)) {
+    if (a == "checksum") continue;
+    h = fnv(h, a.data(), a.size());
+    std::vector<double> v;
+    try {
+      v = f.attr_doubles(c, a);
+    } catch (const InputError&) {
+      const std::string t = f.attr_string(c, a);
+      h = fnv(h, t.data(), t.size());
+      continue;
+    }
+    h = fnv(h, v.data(), v.size() * sizeof(double));
+  }
+  for (const auto& d : f.children(c)) {
+    h = fnv(h, d.data(), d.size());
+    const auto v = f.read_doubles(c + "/" + d);
+    const std::size_t n = v.size();
+    h = fnv(h, &n, sizeof n);
+    h = fnv(h, v.data(), v.size() * sizeof(double));
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::size_t total(const std::vector<std::size_t>& d) {
+  std::size_t n = 1;
+  for (auto x : d) n *= x;
+  return n;
+}
+
+std::string shape(const std::vector<std::size_t>& d) { return fmt::format("[{}]", fmt::join(d, " x ")); }
+
+}  // namespace
+
+// What the run was made from: the scene's parameters (with overrides) and the grains it
+// built (radii, masses, groups, materials, walls), so a resume refuses a checkpoint whose
+// scene or grains.file sample has changed since.
+std::uint64_t Simulation::inputs_hash() const {
+  std::uint64_t h = kFnvBasis;
+  for (const auto& [k, v] : scene_.flat_parameters) {
+    const std::string kv = fmt::format("{}={};", k, v);
+    h = fnv(h, kv.data(), kv.size());
+  }
+  const Grains& g = world_.g;
+  const std::size_t n = g.size(), nw = world_.walls.size();
+  h = fnv(h, &n, sizeof n);
+  h = fnv(h, &nw, sizeof nw);
+  for (const auto* v : {&g.r, &g.mass, &g.inv_mx, &g.inv_my, &g.inv_i}) h = fnv(h, v->data(), v->size() * sizeof(double));
+  h = fnv(h, g.group.data(), g.group.size() * sizeof(g.group[0]));
+  h = fnv(h, world_.material.data(), world_.material.size() * sizeof(world_.material[0]));
+  return h;
+}
+
+// A checkpoint is written whole into /checkpoint_new, flushed, marked complete with its
+// checksum, flushed again, and only then swapped in for /checkpoint: a kill at any moment
+// leaves at least one complete, verifiable checkpoint or none (docs/running.md, "Resume").
 void Simulation::write_checkpoint() {
   if (!out_) return;
+  check_disk_space();
   auto& f = *out_;
+  const std::string fresh = "/checkpoint_new";
+  write_checkpoint_group(f, fresh);
+  f.set_attr(fresh, "inputs_hash", fmt::format("{:016x}", inputs_hash_));
+  f.flush();
+  f.set_attr(fresh, "checksum", group_checksum(f, fresh));
+  f.flush();
   f.remove("/checkpoint");
-  const std::string c = "/checkpoint";
+  f.move(fresh, "/checkpoint");
+  f.flush();
+}
+
+// Everything the next step reads, so a resumed run gives the same bits.
+void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
+  f.remove(c);
   f.ensure_group(c);
   const World& w = world_;
   f.set_attr(c, "t", w.t);
@@ -157,12 +286,138 @@ void Simulation::write_checkpoint() {
                          w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].x(), w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].y()});
   }
   if (!ws.empty()) f.write(c + "/walls", ws, 32);
-  f.flush();
+}
+
+// The checkpoint group to resume from, after every check that can be made before the state
+// is touched: a completion mark whose checksum matches, the inputs it was made from, every
+// dataset's shape against the one this scene's world writes, indices in range, and no more
+// series rows or snapshots counted than the file holds (docs/running.md, "Resume").
+std::string Simulation::verified_checkpoint(h5::File& f) {
+  const std::string file = f.path();
+  if (f.has_attr("/", "complete") && f.attr_int("/", "complete") == 1)
+    throw InputError(fmt::format("'{}' holds a completed run (attribute complete = 1): there is nothing to resume; to "
+                                 "redo it, run the scene again with --overwrite",
+                                 file));
+  std::string c, why;
+  for (const std::string cand : {"/checkpoint", "/checkpoint_new"}) {
+    if (!f.exists(cand)) continue;
+    if (!f.has_attr(cand, "checksum")) {
+      why += fmt::format("; {} has no completion mark (the run was killed while writing it)", cand);
+      continue;
+    }
+    std::string sum;
+    try {
+      sum = group_checksum(f, cand);
+    } catch (const InputError& e) {
+      why += fmt::format("; {} cannot be read whole: {}", cand, e.what());
+      continue;
+    }
+    const std::string stored = f.attr_string(cand, "checksum");
+    if (sum != stored) {
+      why += fmt::format("; {} does not match its checksum (stored {}, computed {}): it was changed after it was "
+                         "written",
+                         cand, stored, sum);
+      continue;
+    }
+    c = cand;
+    break;
+  }
+  if (c.empty())
+    throw InputError(fmt::format("'{}': no complete checkpoint to resume from{}", file,
+                                 why.empty() ? " (write one with --checkpoint-every T, or stop a run with Ctrl-C)" : why));
+  const std::string want = fmt::format("{:016x}", inputs_hash_);
+  const std::string made = f.has_attr(c, "inputs_hash") ? f.attr_string(c, "inputs_hash") : std::string("none");
+  if (made != want)
+    throw InputError(fmt::format("'{}': the checkpoint was made from other inputs than those read now (hash {} against "
+                                 "{}): the scene, an override{} changed since the run began; resume with the inputs it "
+                                 "was made from, or start the run again",
+                                 file, made, want,
+                                 scene_.grains.snapshot_file.empty()
+                                     ? std::string()
+                                     : " or the grains.file sample '" + scene_.grains.snapshot_file + "'"));
+  // The layout this scene's world writes, in memory, is the reference for every shape.
+  auto ref = h5::File::create_in_memory(file + " (checkpoint layout)");
+  ref.ensure_group("/series");
+  for (const auto& p : probes_) ref.series_create("/series/" + p.spec.name, p.columns);
+  write_checkpoint_group(ref, "/ref");
+  const std::size_t n = world_.n_grains();
+  const std::string explain = fmt::format("as the scene's {} grains, {} walls and {} materials give", n,
+                                          world_.walls.size(), world_.n_materials);
+  for (const char* d : {"pair_i", "wall_grain"})
+    if (!f.exists(c + "/" + d)) throw InputError(fmt::format("'{}': the checkpoint has no dataset '{}/{}'", file, c, d));
+  const std::size_t np = total(f.dims(c + "/pair_i")), nwc = total(f.dims(c + "/wall_grain"));
+  const std::size_t ref_np = total(ref.dims("/ref/pair_i")), ref_nwc = total(ref.dims("/ref/wall_grain"));
+  for (const auto& d : ref.children("/ref")) {
+    const std::string sp = c + "/" + d;
+    if (!f.exists(sp)) throw InputError(fmt::format("'{}': the checkpoint has no dataset '{}'", file, sp));
+    const auto ds = f.dims(sp), dr = ref.dims("/ref/" + d);
+    const bool per_pair = d.rfind("pair_", 0) == 0 && d != "pair_params";
+    const bool per_wall_contact = d.rfind("wall_", 0) == 0;
+    if (per_pair || per_wall_contact) {
+      // one row per candidate pair (as pair_i) or per wall contact (as wall_grain); an array
+      // the model keeps no history in is empty
+      const std::size_t cols = dr.size() == 2 ? dr[1] : 1, count = per_pair ? np : nwc;
+      const bool known = (per_pair ? ref_np : ref_nwc) > 0, active = total(dr) > 0;
+      const std::size_t got = total(ds);
+      const bool ok = known ? got == (active ? count * cols : 0) : (got == count * cols || got == 0);
+      if (!ok)
+        throw InputError(fmt::format("'{}': dataset '{}' has {} values, expected {} ({} as {}/{})", file, sp, got,
+                                     known && !active ? 0 : count * cols, cols == 1 ? "one" : std::to_string(cols),
+                                     c, per_pair ? "pair_i" : "wall_grain"));
+    } else if (ds != dr) {
+      throw InputError(fmt::format("'{}': dataset '{}' has shape {}, expected {} ({})", file, sp, shape(ds), shape(dr),
+                                   explain));
+    }
+  }
+  for (const auto& a : ref.attr_names("/ref")) {
+    if (!f.has_attr(c, a)) throw InputError(fmt::format("'{}': the checkpoint '{}' has no attribute '{}'", file, c, a));
+    const auto want_n = ref.attr_doubles("/ref", a).size(), got_n = f.attr_doubles(c, a).size();
+    if (want_n != got_n)
+      throw InputError(fmt::format("'{}': attribute '{}' of '{}' has {} values, expected {} ({} probes)", file, a, c,
+                                   got_n, want_n, probes_.size()));
+  }
+  auto in_range = [&](const char* d, long long hi, const char* what) {
+    const auto v = f.read_ints(c + "/" + d);
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (v[k] < 0 || v[k] >= hi)
+        throw InputError(fmt::format("'{}': {}/{}[{}] = {}, expected a {} index from 0 to {}", file, c, d, k, v[k],
+                                     what, hi - 1));
+  };
+  in_range("pair_i", (long long)n, "grain");
+  in_range("pair_j", (long long)n, "grain");
+  in_range("wall_grain", (long long)n, "grain");
+  in_range("wall_index", (long long)world_.walls.size(), "wall");
+  const long long step = f.attr_int(c, "step"), stage = f.attr_int(c, "stage");
+  if (step < 0 || stage < 0 || stage > (long long)scene_.stages.size() || f.attr_int(c, "stage_start_step") > step)
+    throw InputError(fmt::format("'{}': checkpoint step {}, stage {} (of {}), stage start {}: not a state this scene "
+                                 "can be in",
+                                 file, step, stage, scene_.stages.size(), f.attr_int(c, "stage_start_step")));
+  // not ahead of the rows and snapshots it resumes after
+  const auto rows = f.attr_doubles(c, "probe_rows");
+  for (std::size_t k = 0; k < probes_.size(); ++k) {
+    const std::string sp = "/series/" + probes_[k].spec.name;
+    const std::size_t have = f.exists(sp) ? f.series_rows(sp) : 0;
+    if (!(rows[k] >= 0) || rows[k] > double(have))
+      throw InputError(fmt::format("'{}': the checkpoint counts {} rows of '{}', the file holds {}: the checkpoint is "
+                                   "ahead of its series and cannot be resumed",
+                                   file, rows[k], sp, have));
+  }
+  const long long snaps = f.attr_int(c, "snapshots");
+  long long have_snaps = 0;
+  for (const auto& name : f.children("/snapshots")) {
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(fmt::format("'{}': /snapshots/{} is not a snapshot of a dem2d run (expected a number)", file, name));
+    if (std::stoll(name) < snaps) ++have_snaps;
+  }
+  if (snaps < 0 || have_snaps != snaps)
+    throw InputError(fmt::format("'{}': the checkpoint counts {} snapshots before it, the file holds {}: it is ahead of "
+                                 "its snapshots and cannot be resumed",
+                                 file, snaps, have_snaps));
+  return c;
 }
 
 void Simulation::load_checkpoint(h5::File& f) {
-  const std::string c = "/checkpoint";
-  if (!f.exists(c)) throw InputError(fmt::format("'{}': no /checkpoint to resume from (run with --checkpoint-every)", f.path()));
+  const std::string c = verified_checkpoint(f);
   World& w = world_;
   w.t = f.attr_double(c, "t");
   w.step = f.attr_int(c, "step");
@@ -233,6 +488,13 @@ void Simulation::load_checkpoint(h5::File& f) {
   // snapshots written after the checkpoint are dropped too
   for (const auto& name : f.children("/snapshots"))
     if (std::stoll(name) >= snapshots_) f.remove("/snapshots/" + name);
+  f.remove("/checkpoint_new");  // one not verified above, or the one just read under that name
+  if (c != "/checkpoint") {
+    f.remove("/checkpoint");
+    f.move(c, "/checkpoint");
+  }
+  f.set_attr("/", "complete", 0LL);
+  f.flush();
 }
 
 Simulation Simulation::resume(const std::string& h5_path, RunOptions opt) {
@@ -263,6 +525,12 @@ Simulation Simulation::resume_with_scene(Scene sc, const std::string& h5_path, R
   opt.write_file = false;
   Simulation s(std::move(sc), opt);
   s.opt_.write_file = write;
+  // A resumed '<out>.partial' becomes '<out>' when it ends, as the fresh run would have.
+  const std::string fin = final_path_of_partial(h5_path);
+  s.final_file_ = fin.empty() ? h5_path : fin;
+  refuse_output_over_inputs(h5_path, {{"the scene file", s.scene_.source_file},
+                                      {"the grains.file sample", s.scene_.grains.snapshot_file}});
+  s.lock_ = OutputLock(s.final_file_);
   s.out_ = h5::File::open_rw(h5_path);
   s.load_checkpoint(*s.out_);
   return s;
@@ -304,7 +572,7 @@ bool Simulation::stage_done(const StageSpec& st) const {
   const long long steps = world_.step - stage_start_step_;
   const double elapsed = double(steps) * world_.dt;
   const EndCondition& e = st.end;
-  if (e.quantity.empty()) return steps >= (long long)std::llround(e.duration / world_.dt);
+  if (e.quantity.empty()) return steps >= stage_steps_[std::size_t(stage_)];
   if (e.max_duration > 0 && elapsed >= e.max_duration) return true;
   if (e.duration > 0 && elapsed < e.duration) return false;  // a minimum time first
   // O(N) quantities are checked every 50 steps
@@ -353,8 +621,8 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   // total planned time, for the ETA (stages with a quantity end count their max or duration)
   double planned = 0;
   for (const auto& st : scene_.stages) planned += st.end.quantity.empty() ? st.end.duration : std::max(st.end.duration, st.end.max_duration);
-  const long long snap_every = scene_.output.snapshot_every > 0
-                                   ? std::max(1LL, (long long)std::llround(scene_.output.snapshot_every / w.dt)) : 0;
+  const long long snap_every =
+      scene_.output.snapshot_every > 0 ? steps_of(scene_.output.snapshot_every, w.dt, "output.snapshot_every") : 0;
   const long long step0 = w.step;
   // what the observer does at step k; the step is told beforehand (the steps it skips run fused)
   auto snapshot_due = [&](long long k) { return out_ && ((snap_every && k >= next_snapshot_step_) || snapshots_ == 0); };
@@ -391,6 +659,10 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
     while (!stage_done(st)) {
       const StepFlags fl = S::step(w, observer, observed(w.step));
       if (fl.overlap_too_large || fl.not_finite) fail_unstable(fl.overlap_too_large, fl.not_finite);
+      if (w.step % opt_.guard_every == 0) {
+        check_guards();
+        if (w.step % (16 * opt_.guard_every) == 0) check_disk_space();  // series rows grow the file too
+      }
       if (next_checkpoint_step_ > 0 && w.step % next_checkpoint_step_ == 0) write_checkpoint();
       if (stop_requested() || w.step == opt_.stop_at_step) {
         write_checkpoint();
@@ -421,6 +693,93 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   (void)sum;
 }
 
+// Marks the file complete (or not: interrupted), closes it and renames '<out>.partial' to
+// '<out>'. An interrupted run is renamed too: its checkpoint is what --resume reads.
+void Simulation::finish_output(bool complete) {
+  out_->set_attr("/", "complete", complete ? 1LL : 0LL);
+  out_->flush();
+  out_.reset();
+  if (opt_.out_file != final_file_) {
+    rename_file(opt_.out_file, final_file_);
+    opt_.out_file = final_file_;
+  }
+  lock_.release();
+}
+
+// Cheap checks at every guard_every-th step, outside the step itself (world/step.hpp):
+//  - tunnelling: a grain that moved more than max_step_move_fraction of the smallest radius
+//    per step since the last check would cross a contact between two force evaluations;
+//  - a non-finite position or spin, reported as such (the step's own flag names dt);
+//  - energy: kinetic plus elastic energy growing by more than 1 % per check, five checks in
+//    a row, with no wall doing work and no body force, is the scheme diverging
+//    (reports/verification/stability.md: a pressed pair above its stable step).
+void Simulation::check_guards() {
+  const World& w = world_;
+  const Grains& g = w.g;
+  const std::size_t n = g.size();
+  if (n == 0) return;
+  double rmin = g.r[0];
+  for (std::size_t k = 1; k < n; ++k) rmin = std::min(rmin, g.r[k]);
+  if (guard_step_ >= 0 && guard_x_.size() == n && w.step > guard_step_) {
+    const double per_step = 1.0 / double(w.step - guard_step_);
+    const double limit = opt_.max_step_move_fraction * rmin;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double dx = g.x[k] - guard_x_[k], dy = g.y[k] - guard_y_[k];
+      const double move = std::sqrt(dx * dx + dy * dy) * per_step;
+      if (!std::isfinite(move) || !std::isfinite(g.omega[k])) {
+        if (out_) write_snapshot();
+        throw InstabilityError(fmt::format("unstable at step {} (t = {:.6g} s), grain {}: its position or spin became "
+                                           "{} (x = {}, y = {}, omega = {}). dt/dt_critical = {:.3g}",
+                                           w.step, w.t, k, "not finite", g.x[k], g.y[k], g.omega[k],
+                                           w.dt / report_.time_step.dt_critical),
+                               w.step, index_t(k));
+      }
+      if (move > limit) {
+        if (out_) write_snapshot();
+        throw InstabilityError(
+            fmt::format("unstable at step {} (t = {:.6g} s), grain {}: it moves {:.3g} m per step ({:.3g} m/s), more "
+                        "than {} of the smallest radius {:.3g} m; it would pass through grains or walls between two "
+                        "force evaluations (tunnelling). Cause: a speed too high for dt = {:.4g} s (a grain velocity, a "
+                        "wall's velocity or servo max_speed, or an impact too fast for the stiffness); lower dt or "
+                        "the speed. The output written so far is kept{}",
+                        w.step, w.t, k, move, move / w.dt, opt_.max_step_move_fraction, rmin, w.dt,
+                        out_ ? " in '" + opt_.out_file + "'" : ""),
+            w.step, index_t(k));
+      }
+    }
+  }
+  // body forces are counted in the potential energy; a wall that moves or a driven grain
+  // does work that no energy of the grains accounts for, so the check is off then
+  bool external = false;
+  for (const auto& wl : w.walls) external = external || wl.motion != WallMotionKind::fixed;
+  for (std::size_t k = 0; k < n && !external; ++k)  // a grain driven at a set velocity does work too
+    external = ((g.inv_mx[k] == 0 || g.inv_my[k] == 0) && (g.vx[k] != 0 || g.vy[k] != 0)) ||
+               (g.inv_i[k] == 0 && g.omega[k] != 0);
+  if (!external) {
+    // a rise of the total beyond 1 % of the kinetic plus elastic energy, five checks in a
+    // row (a falling grain's measured energy drifts by less: m g^2 dt^2 per step)
+    const double ke = w.kinetic_energy() + w.elastic_energy();
+    const double e = ke + w.potential_energy();
+    if (guard_step_ >= 0 && e - guard_energy_ > 0.01 * ke + 1e-12 * std::abs(e)) ++guard_rises_;
+    else guard_rises_ = 0;
+    if (guard_rises_ >= 5) {
+      if (out_) write_snapshot();
+      throw InstabilityError(fmt::format("unstable at step {} (t = {:.6g} s): the grains' energy (kinetic, elastic "
+                                         "and potential) rose {} checks in a row ({} steps apart) to {:.4g} J/m with no "
+                                         "wall moving and no driven grain: the scheme diverges. dt/dt_critical = {:.3g} ({}); lower dt or "
+                                         "eps (the scheme's own limits are below dt_critical, "
+                                         "reports/verification/stability.md)",
+                                         w.step, w.t, guard_rises_, opt_.guard_every, e,
+                                         w.dt / report_.time_step.dt_critical, report_.time_step.limiting),
+                             w.step, -1);
+    }
+    guard_energy_ = e;
+  }
+  guard_x_.assign(g.x.begin(), g.x.end());
+  guard_y_.assign(g.y.begin(), g.y.end());
+  guard_step_ = w.step;
+}
+
 RunSummary Simulation::run(const StepHook& hook) {
   RunSummary sum;
   if (!opt_.quiet) {
@@ -431,7 +790,22 @@ RunSummary Simulation::run(const StepHook& hook) {
   }
   const auto t0 = clock_type::now();
   const long long s0 = world_.step;
-  with_model(world_, [&](auto model) { this->run_stages<decltype(model)>(sum, hook); });
+  try {
+    with_model(world_, [&](auto model) { this->run_stages<decltype(model)>(sum, hook); });
+  } catch (const h5::WriteError& e) {
+    // The disk filled up or failed: nothing more is written (File skips its buffered rows),
+    // the file is closed as it was at the last flush, and the run stops as a stopped run.
+    const std::string path = opt_.out_file;
+    try {
+      out_.reset();
+    } catch (...) {
+    }
+    throw InstabilityError(fmt::format("writing the output failed at step {} (t = {:.6g} s): {}. '{}' is readable up "
+                                       "to its last flush{}",
+                                       world_.step, world_.t, e.what(), path,
+                                       path != final_file_ ? fmt::format("; '{}' is untouched", final_file_) : ""),
+                           world_.step, -1);
+  }
   sum.steps = world_.step - s0;
   sum.wall_s = std::chrono::duration<double>(clock_type::now() - t0).count();
   sum.t_end = world_.t;
@@ -439,7 +813,7 @@ RunSummary Simulation::run(const StepHook& hook) {
   if (out_) {
     out_->set_attr("/", "wall_time_s", sum.wall_s);
     out_->set_attr("/", "steps", (long long)world_.step);
-    out_->flush();
+    finish_output(!sum.interrupted);
   }
   if (!opt_.quiet)
     fmt::print(stderr, "\ndone: {} steps in {:.3f} s ({:.3g} steps/s), t = {:.6g} s, {} contacts, {} rebuilds{}\n",

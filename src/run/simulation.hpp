@@ -1,11 +1,13 @@
 // Runs a scene: stages with their setting changes and end conditions, probes, snapshots,
-// checkpoints, progress, and the stops a person needs explained (brief, point 7).
+// checkpoints, progress, and the stops a person needs explained (docs/running.md).
 #pragma once
 #include "io/h5_file.hpp"
+#include "run/output_file.hpp"
 #include "run/probes.hpp"
 #include "scene/scene.hpp"
 #include "world/build_world.hpp"
 #include "world/world.hpp"
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,6 +23,13 @@ struct RunOptions {
   std::string scene_text;         // the TOML text, stored in the file for --resume
   std::vector<std::string> overrides;
   long long stop_at_step = -1;    // acts as if SIGINT came at this step (tests of --resume)
+  // An existing output is replaced only when true (dem2d run sets it from --overwrite; the
+  // library default keeps the API's behaviour). See docs/running.md.
+  bool overwrite = true;
+  // Instability guards at the observation points (docs/running.md, "Stops"): a grain that
+  // moves more than this fraction of the smallest radius in one step stops the run.
+  double max_step_move_fraction = 0.5;
+  long long guard_every = 64;     // steps between the guards' checks
 };
 
 struct RunSummary {
@@ -51,7 +60,13 @@ class Simulation {
   void open_output(bool fresh);
   void write_snapshot();
   void write_checkpoint();
+  void write_checkpoint_group(h5::File& f, const std::string& c);
+  std::string verified_checkpoint(h5::File& f);
   void load_checkpoint(h5::File& f);
+  std::uint64_t inputs_hash() const;
+  void check_guards();
+  void check_disk_space();
+  void finish_output(bool complete);
   template <class Model> void run_stages(RunSummary& sum, const StepHook& hook);
   bool stage_done(const StageSpec& st) const;
   double quantity(const std::string& name) const;
@@ -63,6 +78,14 @@ class Simulation {
   World world_;
   std::vector<Probe> probes_;
   std::optional<h5::File> out_;
+  std::uint64_t inputs_hash_ = 0;  // of the scene and grains as built (inputs_hash)
+  OutputLock lock_;
+  std::string final_file_;        // where the output ends up (opt_.out_file is the file written)
+  std::vector<long long> stage_steps_;  // steps of each stage with a fixed duration (step_count.hpp)
+  long long guard_step_ = -1;     // last step the guards looked at, and what they saw then
+  std::vector<double> guard_x_, guard_y_;
+  double guard_energy_ = -1.0;
+  int guard_rises_ = 0;
   double energy0_ = 0.0;
   bool energy0_set_ = false;
   int stage_ = 0;

@@ -242,29 +242,33 @@ Prepared load_sample(const std::string& path) {
     need_dataset(f, base + "/" + d, "grain data");
   const auto rad = f.read_doubles(base + "/r");
   const std::size_t n = rad.size();
+  h5::require_finite(f, base + "/r", rad);
   Grains& g = p.grains;
   g.resize(n);
   for (std::size_t k = 0; k < n; ++k) g.set_disk(k, rad[k], r.density);  // as build_world does
+  const std::string per_grain = "one per grain, as " + base + "/r";
   auto get = [&](const char* name, std::vector<double>& dst) {
-    auto v = f.read_doubles(base + "/" + name);
-    if (v.size() != n)
-      throw InputError(fmt::format("'{}': {}/{} has {} values for {} grains", path, base, name, v.size(), n));
-    dst = std::move(v);
+    dst = h5::read_doubles_n(f, base + "/" + name, n, per_grain);
+    h5::require_finite(f, base + "/" + name, dst);
   };
   get("x", g.x); get("y", g.y); get("vx", g.vx); get("vy", g.vy); get("omega", g.omega);
   get("theta", g.theta); get("rot_accum", g.rot_accum); get("fx", g.fx); get("fy", g.fy);
   get("torque", g.torque);
-  const auto grp = f.read_ints(base + "/group");
-  for (std::size_t k = 0; k < n && k < grp.size(); ++k) g.group[k] = index_t(grp[k]);
+  const auto grp = h5::read_ints_n(f, base + "/group", n, per_grain);
+  for (std::size_t k = 0; k < n; ++k) g.group[k] = index_t(grp[k]);
 
   const std::string cb = base + "/contacts";
   for (const char* d : {"i", "j", "fn", "ft", "nx", "ny", "px", "py", "delta", "slip"})
     need_dataset(f, cb + "/" + d, "contact data");
-  const auto ci = f.read_ints(cb + "/i"), cj = f.read_ints(cb + "/j"), sl = f.read_ints(cb + "/slip");
-  const auto fn = f.read_doubles(cb + "/fn"), ft = f.read_doubles(cb + "/ft");
-  const auto nx = f.read_doubles(cb + "/nx"), ny = f.read_doubles(cb + "/ny");
-  const auto px = f.read_doubles(cb + "/px"), py = f.read_doubles(cb + "/py");
-  const auto dl = f.read_doubles(cb + "/delta");
+  // every contact array has the length of contacts/i
+  const auto ci = f.read_ints(cb + "/i");
+  const std::size_t nc = ci.size();
+  const std::string per_contact = "one per contact, as " + cb + "/i";
+  const auto cj = h5::read_ints_n(f, cb + "/j", nc, per_contact), sl = h5::read_ints_n(f, cb + "/slip", nc, per_contact);
+  const auto fn = h5::read_doubles_n(f, cb + "/fn", nc, per_contact), ft = h5::read_doubles_n(f, cb + "/ft", nc, per_contact);
+  const auto nx = h5::read_doubles_n(f, cb + "/nx", nc, per_contact), ny = h5::read_doubles_n(f, cb + "/ny", nc, per_contact);
+  const auto px = h5::read_doubles_n(f, cb + "/px", nc, per_contact), py = h5::read_doubles_n(f, cb + "/py", nc, per_contact);
+  const auto dl = h5::read_doubles_n(f, cb + "/delta", nc, per_contact);
   for (std::size_t c = 0; c < ci.size(); ++c) {
     ContactRecord rec;
     rec.i = index_t(ci[c]); rec.j = index_t(cj[c]);
@@ -296,7 +300,7 @@ Prepared load_sample(const std::string& path) {
     w.n_contacts = int(ncont[k]);
     p.walls.push_back(w);
   }
-  p.diameters = f.read_doubles("/sample/diameters");
+  p.diameters = h5::read_doubles_n(f, "/sample/diameters", n, "one per grain, as " + base + "/r");
   p.porosity = f.attr_double("/sample", "porosity");
   p.void_ratio = f.attr_double("/sample", "void_ratio");
   p.coordination = f.attr_double("/sample", "coordination");

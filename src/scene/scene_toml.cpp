@@ -1093,6 +1093,20 @@ void register_origin(Ctx& c, const toml::node& n, const std::string& text) {
     for (auto& e : *a) register_origin(c, e, text);
 }
 
+// TOML allows nan and inf; no scene key has a use for them, and each would pass a range
+// check written as a comparison (nan < 0 is false), so they are refused by key path here.
+void reject_non_finite(const toml::node& n, const std::string& path, const Ctx& c) {
+  if (auto f = n.as_floating_point()) {
+    if (!std::isfinite(f->get()))
+      fail(c, &n, "key '" + path + "' = " + show(n) + ": expected a finite number (nan and inf are not allowed)");
+    return;
+  }
+  if (auto t = n.as_table())
+    for (auto&& [k, v] : *t) reject_non_finite(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), c);
+  if (auto a = n.as_array())
+    for (std::size_t i = 0; i < a->size(); ++i) reject_non_finite((*a)[i], path + "[" + std::to_string(i) + "]", c);
+}
+
 void apply_override(toml::table& root, const std::string& text, Ctx& c) {
   auto oops = [&](const std::string& why) -> void {
     throw InputError(c.source + ": override '" + text + "': " + why);
@@ -1284,6 +1298,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
                      std::string(e.description()));
   }
   for (const auto& o : overrides) apply_override(root, o, c);
+  reject_non_finite(root, "", c);
 
   Scene s;
   s.source_file = source_name;

@@ -29,12 +29,22 @@ void read_grains_snapshot(const std::string& file, int index, std::vector<GrainS
     throw InputError(fmt::format("'{}': snapshot index {} out of range (the file has {})", file,
                                  index, snaps.size()));
   const std::string base = "/snapshots/" + snaps[std::size_t(k)] + "/";
-  auto x = f.read_doubles(base + "x"), y = f.read_doubles(base + "y"), r = f.read_doubles(base + "r");
+  // Every per-grain dataset has the length of x (h5::read_doubles_n) and finite values: a
+  // shorter one would be read past its end.
+  auto x = f.read_doubles(base + "x");
+  const std::size_t n = x.size();
+  const std::string per = "one per grain, as " + base + "x";
+  auto y = h5::read_doubles_n(f, base + "y", n, per), r = h5::read_doubles_n(f, base + "r", n, per);
   std::vector<double> vx, vy, om, th;
-  if (f.exists(base + "vx")) vx = f.read_doubles(base + "vx");
-  if (f.exists(base + "vy")) vy = f.read_doubles(base + "vy");
-  if (f.exists(base + "omega")) om = f.read_doubles(base + "omega");
-  if (f.exists(base + "theta")) th = f.read_doubles(base + "theta");
+  if (f.exists(base + "vx")) vx = h5::read_doubles_n(f, base + "vx", n, per);
+  if (f.exists(base + "vy")) vy = h5::read_doubles_n(f, base + "vy", n, per);
+  if (f.exists(base + "omega")) om = h5::read_doubles_n(f, base + "omega", n, per);
+  if (f.exists(base + "theta")) th = h5::read_doubles_n(f, base + "theta", n, per);
+  for (const auto* v : {&x, &y, &r, &vx, &vy, &om, &th}) {
+    const char* name = v == &x ? "x" : v == &y ? "y" : v == &r ? "r" : v == &vx ? "vx" : v == &vy ? "vy"
+                                                                      : v == &om ? "omega" : "theta";
+    h5::require_finite(f, base + name, *v);
+  }
   for (std::size_t i = 0; i < x.size(); ++i) {
     GrainSpec gsp;
     gsp.x = x[i]; gsp.y = y[i]; gsp.r = r[i];
