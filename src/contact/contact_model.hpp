@@ -1,5 +1,5 @@
 // A contact model is a composition of three laws chosen once per run (miniMD style: the
-// runtime choice becomes template arguments outside the loop, brief point 3).
+// runtime choice becomes template arguments outside the loop, so an absent law costs nothing).
 #pragma once
 #include "contact/normal_linear.hpp"
 #include "contact/rolling_none.hpp"
@@ -31,7 +31,9 @@ struct ContactModel {
   using Rolling = RollingLaw;
   using History = typename TangentialLaw::History;
   template <class T> using HistoryT = typename TangentialLaw::template HistoryT<T>;
-  static constexpr bool has_history = !std::is_empty_v<History>;
+  template <class T> using RollHistoryT = typename RollingLaw::template HistoryT<T>;
+  static constexpr bool has_history = !std::is_empty_v<History>;       // the tangential spring
+  static constexpr bool has_roll_history = RollingLaw::has_history;   // the rolling spring
   static constexpr bool clip_normal = ClipNormal;
 };
 

@@ -1,33 +1,32 @@
-// Parameters of the rolling-resistance laws.
+// Parameters, history and result of the rolling-resistance laws.
 #pragma once
 #include "core/simd.hpp"
 
 namespace dem2d {
 
 struct RollingParams {
-  double damping = 0.0;  // D_r of the viscous law [N m s per m] (thesis eq. 2.17)
-  double psi = 0.5;      // shift coefficient of the shifted-normal law (thesis eq. 4.6)
+  double damping = 0.0;    // D_r of the viscous law [N m s per m] (thesis eq. 2.17)
+  double psi = 0.5;        // shift coefficient of the shifted-normal law (thesis eq. 4.6)
+  // The rolling spring of the shifted-normal law: k_r = stiffness * ks * r_eff^2 [N m/rad per
+  // m] (Iwashita and Oda 1998 take k_r = ks r^2). Dimensionless; 1 by default.
+  double stiffness = 1.0;
 };
 
-// What a rolling law sees beyond the kinematics. spin_pred is the relative spin
-// omega_i - omega_j that the two grains would have at the end of this step under every
-// other torque; inv_i_sum = 1/I_i + 1/I_j (1/I_i on a wall). A torque M changes the relative
-// spin by M dt inv_i_sum in one step, so |M| <= |spin_pred| / (dt inv_i_sum) stops the spin
-// but never reverses it: a resting disk neither chatters nor creeps (issue 2).
-// T is double for one contact, vdouble for simd_width contacts (core/simd.hpp).
+// History of the rolling spring: the elastic relative rolling angle theta_r [rad] of the
+// contact (Ai, Chen, Rotter and Ooi 2011, Powder Technol. 206, model "type C").
 template <class T>
-struct RollingInputT {
-  T fn;
-  T spin_pred;
-  T inv_i_sum;
+struct RollingHistoryT {
+  T theta{};
 };
-using RollingInput = RollingInputT<double>;
+using RollingHistory = RollingHistoryT<double>;
 
+// What a rolling law returns: the torque on grain i and the torque on grain j (or on the
+// wall, which ignores it). With one lever radius for both grains mj = -mi: the pair's torques
+// are a pure couple and angular momentum is kept.
 template <class T>
-inline T stop_limit(const RollingInputT<T>& in, double dt) {
-  const T zero = splat<T>(0.0);
-  const T mag = select(in.spin_pred < zero, -in.spin_pred, in.spin_pred);
-  return select(in.inv_i_sum > zero, mag / (dt * in.inv_i_sum), zero);
-}
+struct RollingTorqueT {
+  T mi{}, mj{};
+};
+using RollingTorque = RollingTorqueT<double>;
 
 }  // namespace dem2d

@@ -1,4 +1,4 @@
-// A few pairs at once: the lane type of the pair loop (issue 5) and the handful of operations
+// A few pairs at once: the lane type of the pair loop and the handful of operations
 // the contact laws need, for `double` (one contact) and `vdouble` (simd_width contacts).
 // The laws are written once as templates on the value type T (contact/*.hpp): the wall
 // contacts, the loop's tail and the unit tests use T = double, the grain pairs T = vdouble.
@@ -92,15 +92,6 @@ inline vdouble sign_of(vdouble v) {
 // field (one AVX add, or two SSE2 adds).
 typedef double vdouble4 __attribute__((vector_size(32)));
 inline vdouble4 load4(const double* p) { vdouble4 v; std::memcpy(&v, p, sizeof v); return v; }
-// The record with its last field f replaced by 1.0 where f > 0 and 0.0 elsewhere (a loaded
-// contact counted, PairForce): a compare, an and and a blend, no branch.
-inline vdouble4 loaded_count(vdouble4 v) {
-  typedef long long vlong4 __attribute__((vector_size(32)));
-  const vdouble4 one{1.0, 1.0, 1.0, 1.0};
-  const vdouble4 count = (vdouble4)((vlong4)(v > vdouble4{}) & (vlong4)one);
-  return __builtin_shufflevector(v, count, 0, 1, 2, 7);
-}
-
 // Records of four consecutive doubles (a packed grain, a PairForce) to and from lanes:
 // gather4 puts field f of the record at rec[l] + offset into lane l of out[f]; scatter4 is the
 // reverse. A transpose in registers: W wide loads or stores instead of 4 W scalar ones.

@@ -264,14 +264,16 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
   f.write(c + "/pair_i", std::vector<std::int32_t>(w.pairs.i.begin(), w.pairs.i.end()));
   f.write(c + "/pair_j", std::vector<std::int32_t>(w.pairs.j.begin(), w.pairs.j.end()));
   f.write(c + "/pair_ds", w.cg.ds);
+  f.write(c + "/pair_theta", w.cg.theta);
   f.write(c + "/wall_grain", std::vector<std::int32_t>(w.wgrain.begin(), w.wgrain.end()));
   f.write(c + "/wall_index", std::vector<std::int32_t>(w.wwall.begin(), w.wwall.end()));
   f.write(c + "/wall_ds", w.cw.ds);
+  f.write(c + "/wall_theta", w.cw.theta);
   std::vector<double> pp;
   for (const auto& p : w.pair_params)
     pp.insert(pp.end(), {p.normal.kn, p.normal.nu_n, p.tangential.ks, p.tangential.nu_s, p.tangential.mu_s,
-                         p.tangential.mu_k, p.rolling.damping, p.rolling.psi});
-  f.write(c + "/pair_params", pp, 8);
+                         p.tangential.mu_k, p.rolling.damping, p.rolling.psi, p.rolling.stiffness});
+  f.write(c + "/pair_params", pp, 9);
   std::vector<double> ws;
   for (std::size_t q = 0; q < w.walls.size(); ++q) {
     const Wall& wl = w.walls[q];
@@ -281,11 +283,11 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
                          wl.servo.direction.x(), wl.servo.direction.y(), wl.work,
                          wl.params.normal.kn, wl.params.normal.nu_n, wl.params.tangential.ks,
                          wl.params.tangential.nu_s, wl.params.tangential.mu_s, wl.params.tangential.mu_k,
-                         wl.params.rolling.damping, wl.params.rolling.psi,
+                         wl.params.rolling.damping, wl.params.rolling.psi, wl.params.rolling.stiffness,
                          w.wall_a_ref.empty() ? 0.0 : w.wall_a_ref[q].x(), w.wall_a_ref.empty() ? 0.0 : w.wall_a_ref[q].y(),
                          w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].x(), w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].y()});
   }
-  if (!ws.empty()) f.write(c + "/walls", ws, 32);
+  if (!ws.empty()) f.write(c + "/walls", ws, 33);
 }
 
 // The checkpoint group to resume from, after every check that can be made before the state
@@ -442,35 +444,37 @@ void Simulation::load_checkpoint(h5::File& f) {
   auto pi = f.read_ints(c + "/pair_i"), pj = f.read_ints(c + "/pair_j");
   w.pairs.clear();
   for (std::size_t p = 0; p < pi.size(); ++p) w.pairs.push(index_t(pi[p]), index_t(pj[p]));
-  w.cg.resize(w.pairs.size(), w.has_history(), w.has_rolling());
+  w.cg.resize(w.pairs.size(), w.pair_layout());
   w.pairs_evaluated = false;
   if (w.has_history()) w.cg.ds = f.read_doubles(c + "/pair_ds");
+  if (w.has_rolling_history()) w.cg.theta = f.read_doubles(c + "/pair_theta");
   index_pairs(w);
   auto wg = f.read_ints(c + "/wall_grain"), wi = f.read_ints(c + "/wall_index");
   w.wgrain.assign(wg.begin(), wg.end()); w.wwall.assign(wi.begin(), wi.end());
-  w.cw.resize(w.wgrain.size(), w.has_history(), w.has_rolling());
+  w.cw.resize(w.wgrain.size(), w.pair_layout());
   index_walls(w);
   if (w.has_history()) w.cw.ds = f.read_doubles(c + "/wall_ds");
+  if (w.has_rolling_history()) w.cw.theta = f.read_doubles(c + "/wall_theta");
   w.wpx.assign(w.wgrain.size(), 0.0); w.wpy.assign(w.wgrain.size(), 0.0);
   auto pp = f.read_doubles(c + "/pair_params");
   for (std::size_t k = 0; k < w.pair_params.size(); ++k) {
     auto& p = w.pair_params[k];
-    const double* v = &pp[8 * k];
-    p.normal = {v[0], v[1]}; p.tangential = {v[2], v[3], v[4], v[5]}; p.rolling = {v[6], v[7]};
+    const double* v = &pp[9 * k];
+    p.normal = {v[0], v[1]}; p.tangential = {v[2], v[3], v[4], v[5]}; p.rolling = {v[6], v[7], v[8]};
   }
   if (!w.walls.empty()) {
     auto ws = f.read_doubles(c + "/walls");
     w.wall_a_ref.resize(w.walls.size()); w.wall_b_ref.resize(w.walls.size());
     for (std::size_t q = 0; q < w.walls.size(); ++q) {
-      const double* v = &ws[32 * q];
+      const double* v = &ws[33 * q];
       Wall& wl = w.walls[q];
       wl.a = Vec2(v[0], v[1]); wl.b = Vec2(v[2], v[3]); wl.a0 = Vec2(v[4], v[5]); wl.b0 = Vec2(v[6], v[7]);
       wl.angle = v[8]; wl.omega = v[9]; wl.velocity = Vec2(v[10], v[11]); wl.motion = WallMotionKind(int(v[12]));
       wl.servo.target_stress = v[13]; wl.servo.alpha = v[14]; wl.servo.max_speed = v[15]; wl.servo.length = v[16];
       wl.servo.direction = Vec2(v[17], v[18]); wl.work = v[19];
       wl.params.normal = {v[20], v[21]}; wl.params.tangential = {v[22], v[23], v[24], v[25]};
-      wl.params.rolling = {v[26], v[27]};
-      w.wall_a_ref[q] = Vec2(v[28], v[29]); w.wall_b_ref[q] = Vec2(v[30], v[31]);
+      wl.params.rolling = {v[26], v[27], v[28]};
+      w.wall_a_ref[q] = Vec2(v[29], v[30]); w.wall_b_ref[q] = Vec2(v[31], v[32]);
     }
   }
   // probes: schedule and rows as at the checkpoint; later rows are dropped

@@ -12,6 +12,8 @@ namespace dem2d {
 
 enum class TangentialLawKind { none, coulomb, visco_plastic, visco_elastic, stick_slip };
 enum class RollingLawKind { none, viscous, shifted_normal };
+// The lever radius of the shifted-normal law for two grains (contact/rolling_shifted_normal.hpp).
+enum class RollingLeverKind { harmonic, own };
 enum class NeighbourKind { automatic, listed, all_pairs, cell_grid };
 
 struct MaterialSpec {
@@ -131,6 +133,7 @@ struct Scene {
   Vec2 gravity = Vec2::Zero();
   TangentialLawKind tangential = TangentialLawKind::visco_elastic;
   RollingLawKind rolling = RollingLawKind::none;
+  RollingLeverKind rolling_lever = RollingLeverKind::harmonic;
   bool clip_normal = true;
   NeighbourKind neighbour = NeighbourKind::automatic;
   double skin = 0.0;        // [m] Verlet skin; 0: 0.1 x the smallest radius

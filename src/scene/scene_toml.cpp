@@ -278,6 +278,8 @@ const Names<TangentialLawKind> tangential_names{{{"none", TangentialLawKind::non
 const Names<RollingLawKind> rolling_names{{{"none", RollingLawKind::none},
                                            {"viscous", RollingLawKind::viscous},
                                            {"shifted_normal", RollingLawKind::shifted_normal}}};
+const Names<RollingLeverKind> lever_names{{{"harmonic", RollingLeverKind::harmonic},
+                                           {"own", RollingLeverKind::own}}};
 const Names<NeighbourKind> neighbour_names{{{"auto", NeighbourKind::automatic},
                                             {"listed", NeighbourKind::listed},
                                             {"all_pairs", NeighbourKind::all_pairs},
@@ -304,7 +306,8 @@ std::optional<E> read_enum(const Tbl& t, const std::string& k, const Names<E>& n
 // Contact parameters (materials, interactions, walls).
 
 const std::vector<std::string> contact_keys = {"kn",   "ks",   "nu_n",           "nu_s",
-                                               "mu_s", "mu_k", "rolling_damping", "psi"};
+                                               "mu_s", "mu_k", "rolling_damping", "psi",
+                                               "rolling_stiffness"};
 
 template <class P>  // ContactParams or const ContactParams
 auto& contact_field(P& p, const std::string& k) {
@@ -315,6 +318,7 @@ auto& contact_field(P& p, const std::string& k) {
   if (k == "mu_s") return p.tangential.mu_s;
   if (k == "mu_k") return p.tangential.mu_k;
   if (k == "rolling_damping") return p.rolling.damping;
+  if (k == "rolling_stiffness") return p.rolling.stiffness;
   return p.rolling.psi;  // "psi"
 }
 
@@ -327,6 +331,7 @@ std::string contact_range_error(const std::string& k, double v) {
   if (k == "mu_s") return v >= 0 ? "" : "a static friction coefficient mu_s >= 0";
   if (k == "mu_k") return v >= 0 ? "" : "a kinetic friction coefficient mu_k >= 0";
   if (k == "rolling_damping") return v >= 0 ? "" : "a rolling damping >= 0 in N m s per m";
+  if (k == "rolling_stiffness") return v > 0 ? "" : "a positive rolling stiffness factor (k_r = factor * ks * r_eff^2)";
   return v >= 0 ? "" : "a rolling shift coefficient psi >= 0";  // psi
 }
 
@@ -431,9 +436,10 @@ struct Reader {
     const toml::table* mt = Tbl{c, root, ""}.table("model");
     if (!mt) return;
     Tbl t{c, *mt, "model"};
-    t.check_keys({"tangential", "rolling", "clip_normal"});
+    t.check_keys({"tangential", "rolling", "rolling_lever", "clip_normal"});
     if (auto e = read_enum(t, "tangential", tangential_names)) s.tangential = *e;
     if (auto e = read_enum(t, "rolling", rolling_names)) s.rolling = *e;
+    if (auto e = read_enum(t, "rolling_lever", lever_names)) s.rolling_lever = *e;
     if (auto b = t.boolean("clip_normal")) s.clip_normal = *b;
   }
 
@@ -1265,6 +1271,7 @@ RollingLawKind rolling_law_from_name(const std::string& name) {
 }
 std::string to_string(TangentialLawKind k) { return tangential_names.name(k); }
 std::string to_string(RollingLawKind k) { return rolling_names.name(k); }
+std::string to_string(RollingLeverKind k) { return lever_names.name(k); }
 std::string to_string(NeighbourKind k) { return neighbour_names.name(k); }
 std::string to_string(WallMotionKind k) { return motion_names.name(k); }
 std::string to_string(ProbeKind k) { return probe_names.name(k); }

@@ -30,6 +30,7 @@ TangentialLawKind tangential_law_from_name(const std::string& name);
 RollingLawKind rolling_law_from_name(const std::string& name);
 std::string to_string(TangentialLawKind k);
 std::string to_string(RollingLawKind k);
+std::string to_string(RollingLeverKind k);
 std::string to_string(NeighbourKind k);
 std::string to_string(WallMotionKind k);
 std::string to_string(ProbeKind k);

@@ -9,6 +9,7 @@ Scene single_group_scene(const SingleGroupSpec& spec, const Grains& g) {
   s.gravity = Vec2::Zero();
   s.tangential = spec.tangential;
   s.rolling = spec.rolling;
+  s.rolling_lever = spec.rolling_lever;
   s.clip_normal = true;
   MaterialSpec m;
   m.name = spec.material;

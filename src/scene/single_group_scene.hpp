@@ -18,6 +18,7 @@ struct SingleGroupSpec {
   ContactParams contact;
   TangentialLawKind tangential = TangentialLawKind::visco_elastic;
   RollingLawKind rolling = RollingLawKind::none;
+  RollingLeverKind rolling_lever = RollingLeverKind::harmonic;
 };
 
 // The scene of spec with the grains of g (positions, radii, velocities, angles), all in the

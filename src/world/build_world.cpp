@@ -14,7 +14,8 @@ ContactParams mix_params(const ContactParams& a, const ContactParams& b) {
   c.normal = {m(a.normal.kn, b.normal.kn), m(a.normal.nu_n, b.normal.nu_n)};
   c.tangential = {m(a.tangential.ks, b.tangential.ks), m(a.tangential.nu_s, b.tangential.nu_s),
                   m(a.tangential.mu_s, b.tangential.mu_s), m(a.tangential.mu_k, b.tangential.mu_k)};
-  c.rolling = {m(a.rolling.damping, b.rolling.damping), m(a.rolling.psi, b.rolling.psi)};
+  c.rolling = {m(a.rolling.damping, b.rolling.damping), m(a.rolling.psi, b.rolling.psi),
+               m(a.rolling.stiffness, b.rolling.stiffness)};
   return c;
 }
 
@@ -102,11 +103,25 @@ World build_world(const Scene& s, BuildReport* report) {
   World w;
   w.tangential = s.tangential;
   w.rolling = s.rolling;
+  w.rolling_lever = s.rolling_lever;
   w.clip_normal = s.clip_normal;
   w.gravity = s.gravity;
   w.max_overlap_fraction = s.max_overlap_fraction;
   if (s.materials.empty()) throw InputError(s.source_file + ": no [[materials]] given");
   if (s.groups.empty()) throw InputError(s.source_file + ": no [[groups]] given");
+  if (s.rolling == RollingLawKind::shifted_normal) {
+    // the rolling spring k_r = rolling_stiffness * ks * r_eff^2 (contact/rolling_shifted_normal.hpp)
+    auto need_spring = [&](const ContactParams& c, const std::string& where) {
+      if (c.rolling.psi > 0 && !(c.tangential.ks * c.rolling.stiffness > 0))
+        throw InputError(fmt::format("{}: {}: model.rolling = \"shifted_normal\" with psi = {} needs ks > 0 and "
+                                     "rolling_stiffness > 0 (the rolling spring is k_r = rolling_stiffness * ks * "
+                                     "r_eff^2); got ks = {}, rolling_stiffness = {}",
+                                     s.source_file, where, c.rolling.psi, c.tangential.ks, c.rolling.stiffness));
+    };
+    for (const auto& m : s.materials) need_spring(m.contact, "materials." + m.name);
+    for (const auto& it : s.interactions) need_spring(it.contact, "interactions " + it.material_a + "-" + it.material_b);
+    for (const auto& wl : s.walls) need_spring(wl.contact, "walls." + wl.name);
+  }
   fill_pair_table(w, s);
 
   std::vector<GrainSpec> specs = s.grains.inline_grains;
@@ -192,8 +207,9 @@ double& contact_field(ContactParams& c, const std::string& f, const std::string&
   if (f == "mu") return c.tangential.mu_s;
   if (f == "rolling_damping") return c.rolling.damping;
   if (f == "psi") return c.rolling.psi;
+  if (f == "rolling_stiffness") return c.rolling.stiffness;
   throw InputError(fmt::format("stage setting '{}': '{}' is not a contact parameter "
-                               "(kn, nu_n, ks, nu_s, mu_s, mu_k, rolling_damping, psi)", key, f));
+                               "(kn, nu_n, ks, nu_s, mu_s, mu_k, rolling_damping, psi, rolling_stiffness)", key, f));
 }
 
 std::vector<std::string> split_dots(const std::string& k) {

@@ -8,31 +8,35 @@ namespace dem2d {
 
 namespace detail {
 template <bool Clip, class T, class F>
-void with_rolling(RollingLawKind r, F&& f) {
+void with_rolling(RollingLawKind r, RollingLeverKind lever, F&& f) {
   switch (r) {
     case RollingLawKind::none: f(ContactModel<Clip, T, RollingNone>{}); return;
     case RollingLawKind::viscous: f(ContactModel<Clip, T, RollingViscous>{}); return;
-    case RollingLawKind::shifted_normal: f(ContactModel<Clip, T, RollingShiftedNormal>{}); return;
+    case RollingLawKind::shifted_normal:
+      if (lever == RollingLeverKind::own) f(ContactModel<Clip, T, RollingShiftedNormal<LeverOwn>>{});
+      else f(ContactModel<Clip, T, RollingShiftedNormal<LeverHarmonic>>{});
+      return;
   }
 }
 template <bool Clip, class F>
-void with_tangential(TangentialLawKind t, RollingLawKind r, F&& f) {
+void with_tangential(TangentialLawKind t, RollingLawKind r, RollingLeverKind lever, F&& f) {
   switch (t) {
-    case TangentialLawKind::none: with_rolling<Clip, TangentialNone>(r, f); return;
-    case TangentialLawKind::coulomb: with_rolling<Clip, TangentialCoulomb>(r, f); return;
-    case TangentialLawKind::visco_plastic: with_rolling<Clip, TangentialViscoPlastic>(r, f); return;
-    case TangentialLawKind::visco_elastic: with_rolling<Clip, TangentialViscoElastic>(r, f); return;
-    case TangentialLawKind::stick_slip: with_rolling<Clip, TangentialStickSlip>(r, f); return;
+    case TangentialLawKind::none: with_rolling<Clip, TangentialNone>(r, lever, f); return;
+    case TangentialLawKind::coulomb: with_rolling<Clip, TangentialCoulomb>(r, lever, f); return;
+    case TangentialLawKind::visco_plastic: with_rolling<Clip, TangentialViscoPlastic>(r, lever, f); return;
+    case TangentialLawKind::visco_elastic: with_rolling<Clip, TangentialViscoElastic>(r, lever, f); return;
+    case TangentialLawKind::stick_slip: with_rolling<Clip, TangentialStickSlip>(r, lever, f); return;
   }
 }
 }  // namespace detail
 
-// The unclipped normal force exists to verify the textbook formula (issue 2); it is built
-// only with the frictionless, rolling-free model, which keeps the instantiations at 16.
+// The unclipped normal force exists to verify the textbook formula (verification/
+// normal_collision_restitution.cpp); it is built only with the frictionless, rolling-free
+// model, which keeps the instantiations at 21.
 template <class F>
 void with_model(const World& w, F&& f) {
   if (w.clip_normal) {
-    detail::with_tangential<true>(w.tangential, w.rolling, f);
+    detail::with_tangential<true>(w.tangential, w.rolling, w.rolling_lever, f);
     return;
   }
   if (w.tangential != TangentialLawKind::none || w.rolling != RollingLawKind::none)

@@ -44,7 +44,8 @@ void index_walls(World& w) {
 }
 
 void rebuild_pairs(World& w) {
-  const bool hist = w.has_history(), roll = w.has_rolling();
+  const PairLayout layout = w.pair_layout();
+  const bool hist = layout.ds || layout.theta;  // some spring history to carry over
   const std::size_t n = w.n_grains();
   RebuildScratch& sc = w.rebuild_scratch;
   // the old list's keys and history (swapped out, not copied: each vector and its scratch
@@ -57,15 +58,17 @@ void rebuild_pairs(World& w) {
   if (hist) {
     keys_of(sc.old_keys, w.pairs.i, w.pairs.j);
     sc.old_ds.swap(w.cg.ds);
+    sc.old_theta.swap(w.cg.theta);
   }
   if (w.method == NeighbourKind::all_pairs) find_pairs_all(w.g, w.skin, w.pairs);
   else if (w.method == NeighbourKind::cell_grid) w.grid.find_pairs(w.g, w.skin, w.pairs);
   // listed: the scene's pairs stay as they are
-  w.cg.resize(w.pairs.size(), hist, roll);
+  w.cg.resize(w.pairs.size(), layout);
   w.pairs_evaluated = false;
   if (hist) {
     keys_of(sc.keys, w.pairs.i, w.pairs.j);
-    carry_history(sc.old_keys, sc.old_ds, sc.keys, w.cg.ds);
+    if (layout.ds) carry_history(sc.old_keys, sc.old_ds, sc.keys, w.cg.ds);
+    if (layout.theta) carry_history(sc.old_keys, sc.old_theta, sc.keys, w.cg.theta);
   }
   index_pairs(w);
 
@@ -73,6 +76,7 @@ void rebuild_pairs(World& w) {
   if (hist) {
     keys_of(sc.old_keys, w.wgrain, w.wwall);
     sc.old_wds.swap(w.cw.ds);
+    sc.old_wtheta.swap(w.cw.theta);
   }
   w.wgrain.clear(); w.wwall.clear();
   const double reach_extra = (w.method == NeighbourKind::listed) ? 1e300 : w.skin;
@@ -87,12 +91,13 @@ void rebuild_pairs(World& w) {
       }
     }
   }
-  w.cw.resize(w.wgrain.size(), hist, roll);
+  w.cw.resize(w.wgrain.size(), layout);
   index_walls(w);
   assign_reusing(w.wpx, w.wgrain.size(), 0.0); assign_reusing(w.wpy, w.wgrain.size(), 0.0);
   if (hist) {
     keys_of(sc.keys, w.wgrain, w.wwall);
-    carry_history(sc.old_keys, sc.old_wds, sc.keys, w.cw.ds);
+    if (layout.ds) carry_history(sc.old_keys, sc.old_wds, sc.keys, w.cw.ds);
+    if (layout.theta) carry_history(sc.old_keys, sc.old_wtheta, sc.keys, w.cw.theta);
   }
   w.x_ref = w.g.x; w.y_ref = w.g.y;
   w.wall_a_ref.resize(w.walls.size()); w.wall_b_ref.resize(w.walls.size());

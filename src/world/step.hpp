@@ -2,21 +2,18 @@
 //   1 pack         position, radius and velocity at the integer step, v_k = v_{k-1/2} +
 //                  a_{k-1} dt/2 (eq. 2.20), packed per grain for the pair loop
 //   2 neighbours   rebuild the pair lists if the skin is used up
-//   3 contacts     every pair: kinematics -> laws -> force on the pair (parallel, no writes
-//                  to grains, so any thread count gives the same bits); simd_width pairs at
-//                  once in the lanes of vdouble, each lane with the lone pair's bits (core/simd.hpp)
+//   3 contacts     every pair: kinematics -> normal, tangential and rolling laws -> one force
+//                  record per pair (parallel, no writes to grains, so any thread count gives
+//                  the same bits); simd_width pairs at once in the lanes of vdouble, each lane
+//                  with the lone pair's bits (core/simd.hpp)
 //   4 gather       each grain sums its pairs in ascending pair order (deterministic), reading
-//                  one PairForce record per pair
-//   5 rolling      only if the model has rolling resistance: predicted spins, then torques;
-//                  stages 4 and 5 then run as one sweep along the grains (gather_and_roll),
-//                  term for term the sums of the stages in turn
-//   6 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
-//   7 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
-//   8 walls        prescribed and servo motions to t_{k+1}
-// The observer is called after stage 5, when positions, forces and v_k belong to time t_k. On
-// a step nobody observes, stages 6 and 7 run in the pass of stage 4 (finish_step) or of the
-// sweep of stages 4 and 5 (gather_and_roll), block by block: a grain's forces are still in
-// cache when it moves, and the step has three parallel regions instead of four.
+//                  one PairForce record per pair: force, torque of Ft and rolling torque
+//   5 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
+//   6 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
+//   7 walls        prescribed and servo motions to t_{k+1}
+// The observer is called after stage 4, when positions, forces and v_k belong to time t_k. On
+// a step nobody observes, stages 5 and 6 run in the pass of stage 4 (finish_step), block by
+// block: a grain's forces are still in cache when it moves.
 #pragma once
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
@@ -41,18 +38,20 @@ namespace detail {
 template <class T>
 struct PairResultT {
   T fn, ft, nx, ny, delta;
+  T mi, mj;  // rolling torques on i and on j (zero without rolling resistance)
   mask_of<T> slip;
 };
 
 // Kinematics -> laws for one pair, or a lane of pairs (Wall = false), or a grain and a wall
 // point (Wall = true, the wall as a body of radius 0). Returns where the bodies touch; where
-// they do not, the spring history is reset (it starts from zero at the next contact, thesis
-// 3.4) and `out` is to be ignored. No branches on the data: a lane computes what a lone
+// they do not, the spring histories are reset (they start from zero at the next contact,
+// thesis 3.4) and `out` is to be ignored. No branches on the data: a lane computes what a lone
 // contact computes, so both give the same bits (core/simd.hpp).
 template <class Model, bool Wall, class T>
 inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, T ri, T rj, T vxi,
                               T vyi, T wi, T vxj, T vyj, T wj, double dt,
-                              typename Model::template HistoryT<T>& h, double overlap_limit,
+                              typename Model::template HistoryT<T>& h,
+                              typename Model::template RollHistoryT<T>& rh, double overlap_limit,
                               int& bad, PairResultT<T>& out) {
   const ContactGeometryT<T> geo = contact_geometry(xi, yi, xj, yj, ri, rj);
   const mask_of<T> touch = geo.touch;
@@ -66,13 +65,16 @@ inline mask_of<T> pair_kernel(const ContactParams& prm, T xi, T yi, T xj, T yj, 
   k.vn = rvx * nx + rvy * ny;
   k.vs = -rvx * ny + rvy * nx + ri * wi + rj * wj;  // eq. 2.13 with s = n turned +90 deg
   k.spin = wi - wj;
+  k.ri = ri; k.rj = rj;
   k.r_eff = Wall ? ri : ri * rj / (ri + rj);
   k.r_lever = Wall ? ri : 2.0 * k.r_eff;
   k.dt = dt;
   const T fn = Model::Normal::force(prm.normal, delta, k.vn);
   const TangentialForceT<T> tf = Model::Tangential::force(prm.tangential, k, h, fn);
   if constexpr (Model::has_history) h.ds = select(touch, h.ds, splat<T>(0.0));
-  out = {fn, tf.ft, nx, ny, delta, tf.slipping};
+  const RollingTorqueT<T> rt = Model::Rolling::torque(prm, k, fn, rh);  // thesis eq. 4.5-4.6
+  if constexpr (Model::has_roll_history) rh.theta = select(touch, rh.theta, splat<T>(0.0));
+  out = {fn, tf.ft, nx, ny, delta, rt.mi, rt.mj, tf.slipping};
   return touch;
 }
 
@@ -153,7 +155,10 @@ struct Stepper {
     // raw pointers: stores through them cannot alias the pointers themselves (no byte
     // stores here, see PairArrays::slip), so nothing is reloaded per pair
     constexpr bool roll = Model::Rolling::active;
-    double* dl = roll ? c.delta.data() : nullptr;
+    constexpr bool own = !Model::Rolling::same_lever;
+    double* fna = roll ? c.fn.data() : nullptr;
+    double* tha = Model::has_roll_history ? c.theta.data() : nullptr;
+    double* mja = own ? c.mj.data() : nullptr;
     double* dsa = Model::has_history ? c.ds.data() : nullptr;
     PairForce* force = c.force.data();
     std::int32_t* slip = c.slip.data();
@@ -168,20 +173,30 @@ struct Stepper {
       int f = 0;
       detail::PairResultT<T> r;
       typename Model::template HistoryT<T> h{};
+      typename Model::template RollHistoryT<T> rh{};
       if constexpr (Model::has_history) h.ds = load(dsa + p0, T{});
+      if constexpr (Model::has_roll_history) rh.theta = load(tha + p0, T{});
       const mask_of<T> touch = detail::pair_kernel<Model, false>(
-          prm, A[0], A[1], B[0], B[1], A[2], B[2], A[3], A2[0], A2[1], B[3], B2[0], B2[1], dt, h, lim, f, r);
+          prm, A[0], A[1], B[0], B[1], A[2], B[2], A[3], A2[0], A2[1], B[3], B2[0], B2[1], dt, h, rh, lim, f, r);
       if constexpr (Model::has_history) store(dsa + p0, h.ds);
+      if constexpr (Model::has_roll_history) store(tha + p0, rh.theta);
       const T zero = splat<T>(0.0);
       const T fn_t = select(touch, r.fn, zero);
-      if constexpr (roll) store(dl + p0, select(touch, r.delta, zero));
+      // the record's last field: Fn, or with rolling resistance the rolling torque on i
+      // (PairForce); Fn then goes to its own array
+      T q = fn_t;
+      if constexpr (roll) {
+        store(fna + p0, fn_t);
+        q = select(touch, r.mi, zero);
+      }
+      if constexpr (own) store(mja + p0, select(touch, r.mj, zero));
       // force on i: -Fn n + Ft s, on j the opposite; eq. 2.14: both grains turn the same way
       const T fx = -r.fn * r.nx - r.ft * r.ny, fy = -r.fn * r.ny + r.ft * r.nx;
       // the records of the W pairs; pairs apart carry zeros
       double* rec[W];
 #pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) rec[l] = &force[p0 + l].fx;
-      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), fn_t, rec);
+      scatter4(select(touch, fx, zero), select(touch, fy, zero), select(touch, r.ft, zero), q, rec);
       store_flags(slip + p0, mask_of<T>(touch & r.slip));
       return f;
     };
@@ -242,13 +257,17 @@ struct Stepper {
       wpx[p] = q.x(); wpy[p] = q.y();
       detail::PairResultT<double> r;
       typename Model::template HistoryT<double> h{};
+      typename Model::template RollHistoryT<double> rh{};
       if constexpr (Model::has_history) h.ds = cw.ds[p];
-      // the wall as a body of radius 0 at the closest point q
+      if constexpr (Model::has_roll_history) rh.theta = cw.theta[p];
+      // the wall as a body of radius 0 at the closest point q; it does not turn
       const bool touch = detail::pair_kernel<Model, true>(wl.params, a.x, a.y, q.x(), q.y(), a.r, 0.0, a.vx,
-                                                          a.vy, a.w, vq.x(), vq.y(), 0.0, dt, h, lim, wflag, r);
+                                                          a.vy, a.w, vq.x(), vq.y(), 0.0, dt, h, rh, lim, wflag, r);
       if constexpr (Model::has_history) cw.ds[p] = h.ds;
+      if constexpr (Model::has_roll_history) cw.theta[p] = rh.theta;
       if (!touch) {
         cw.fn[p] = cw.ft[p] = cw.fx[p] = cw.fy[p] = cw.ti[p] = cw.delta[p] = 0.0;
+        if constexpr (Model::Rolling::active) cw.troll[p] = 0.0;
         cw.slip[p] = 0;
         return wflag;
       }
@@ -257,18 +276,15 @@ struct Stepper {
       cw.fx[p] = -r.fn * r.nx - r.ft * r.ny;
       cw.fy[p] = -r.fn * r.ny + r.ft * r.nx;
       cw.ti[p] = a.r * r.ft;
+      if constexpr (Model::Rolling::active) { cw.troll[p] = r.mi; cw.ti[p] += r.mi; }
       return wflag;
     };
   }
 
   // Stage 4: forces and torques per grain (its pairs in ascending pair order, then its body
-  // force, then its walls in ascending wall order), and wall loads. With rolling resistance
-  // the same pass counts each grain's touching contacts and predicts its spin at the end of
-  // the step under every other torque (inputs of stage 5).
+  // force, then its walls in ascending wall order), and wall loads.
   static_assert(sizeof(PairForce) == 4 * sizeof(double) && offsetof(PairForce, fx) == 0,
                 "the gather reads a PairForce as four doubles");
-  static_assert(sizeof(RollGrain) == 4 * sizeof(double) && offsetof(RollGrain, r) == 0,
-                "the rolling pass reads a RollGrain as four doubles");
   static void gather(World& w) {
     each_grain(w, grain_sums(w));
     wall_loads(w);
@@ -286,10 +302,10 @@ struct Stepper {
   // The body of stage 4 for grain k.
   static auto grain_sums(World& w) {
     Grains& g = w.g;
-    const std::size_t n = g.size();
     const std::uint32_t* off = w.by_grain.offset.data();
     const std::uint32_t* ent = w.by_grain.entry.data();
     const PairForce* pf = w.cg.force.data();
+    const double* mj = w.cg.mj.data();
     const double* rad = g.r.data();
     const std::uint32_t* woff = w.wall_offset.data();
     const double* wfx = w.cw.fx.data(); const double* wfy = w.cw.fy.data(); const double* wti = w.cw.ti.data();
@@ -297,37 +313,30 @@ struct Stepper {
     const double* bax = w.body_ax.data(); const double* bay = w.body_ay.data(); const double* mass = g.mass.data();
     double* gfx = g.fx.data(); double* gfy = g.fy.data(); double* gt = g.torque.data();
     constexpr bool roll = Model::Rolling::active;
-    if constexpr (roll) w.roll.resize(n);
-    RollGrain* rg = roll ? w.roll.data() : nullptr;
-    const double* wfn = w.cw.fn.data();
-    const double* omega = g.omega.data(); const double* inv_i = g.inv_i.data();
-    const double dt = w.dt;
+    constexpr bool own = !Model::Rolling::same_lever;
     // the few grains that touch a wall add its forces out of line, so the loop over all
     // grains stays short
-    auto add_walls = [=](std::size_t k, double& fx, double& fy, double& t, double& z) __attribute__((noinline)) {
-      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
-        fx += wfx[q]; fy += wfy[q]; t += wti[q];
-        if constexpr (roll) z += wfn[q] > 0.0 ? 1.0 : 0.0;
-      }
+    auto add_walls = [=](std::size_t k, double& fx, double& fy, double& t) __attribute__((noinline)) {
+      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) { fx += wfx[q]; fy += wfy[q]; t += wti[q]; }
     };
     return [=](std::size_t k) __attribute__((always_inline)) {
       // the grain's pairs summed field by field in one register: each field is the sum in
-      // ascending pair order, as four scalar sums would give
-      // (fx, fy, Ft, Fn) times (1, 1, r_k, 1) if k is i, (-1, -1, r_k, 1) if k is j; with
-      // rolling Fn is first turned into 1 where Fn > 0 and 0 elsewhere, so that the last field
-      // sums to the count z of loaded contacts (PairForce)
-      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], 1.0}};
+      // ascending pair order, as four scalar sums would give: (fx, fy, Ft, q) times
+      // (1, 1, r_k, 1) if k is i, (-1, -1, r_k, -1 with rolling, else 1) if k is j (PairForce)
+      const vdouble4 side[2] = {vdouble4{1.0, 1.0, rad[k], 1.0}, vdouble4{-1.0, -1.0, rad[k], roll ? -1.0 : 1.0}};
       vdouble4 sum{};
       for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) {
-        vdouble4 rec = load4(&pf[ent[e] >> 1].fx);
-        if constexpr (roll) rec = loaded_count(rec);
-        sum += rec * side[ent[e] & 1u];
+        const std::uint32_t p = ent[e] >> 1, sd = ent[e] & 1u;
+        vdouble4 rec = load4(&pf[p].fx);
+        if constexpr (own) {
+          if (sd) rec[3] = -mj[p];  // j's own torque (times -1 below)
+        }
+        sum += rec * side[sd];
       }
-      double fx = sum[0], fy = sum[1], t = sum[2], z = roll ? sum[3] : 0.0;
+      double fx = sum[0], fy = sum[1], t = roll ? sum[2] + sum[3] : sum[2];
       if (body) { fx += mass[k] * bax[k]; fy += mass[k] * bay[k]; }
-      if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t, z);
+      if (__builtin_expect(woff[k] != woff[k + 1], 0)) add_walls(k, fx, fy, t);
       gfx[k] = fx; gfy[k] = fy; gt[k] = t;
-      if constexpr (roll) rg[k] = RollGrain{rad[k], omega[k] + t * inv_i[k] * dt, z, inv_i[k]};
     };
   }
 
@@ -350,186 +359,7 @@ struct Stepper {
     }
   }
 
-  // Stage 5: rolling resistance from the spins predicted under every other torque (stage 4).
-  // Each of a grain's z rolling contacts may use only 1/z of the torque that stops its
-  // spin: otherwise z contacts together reverse it (z - 1)-fold every step and the
-  // torques chatter at +-lambda Fn in a packing (stop_limit, rolling_params.hpp).
-  // Two parts: the torque of every pair (pair_torques), then each grain's sum of its pairs'
-  // torques in ascending pair order, then of its walls (add_rolling).
-  //
-  // Stages 4 and 5 run as one sweep along the grains (gather_and_roll): the torque of pair
-  // (i, j) needs the stage-4 record of j, which is at most `reach` = max(j - i) grains
-  // ahead, and grain k's sum needs the pairs whose i is at most `reach` grains behind. So
-  // stage 4 runs `reach` grains ahead of the pair torques, and the sums follow them: what
-  // stage 5 reads was written a few hundred kB earlier, still in cache, instead of once per
-  // stage through memory. Every sum and every torque is the one of the separate stages,
-  // term for term, so the bits do not depend on the sweep or the thread count.
-  static auto pair_torques(World& w) {
-    const RollGrain* rg = w.roll.data();
-    PairArrays& c = w.cg;
-    const index_t* pi = w.pairs.i.data(); const index_t* pj = w.pairs.j.data();
-    const PairForce* force = c.force.data(); const double* dl = c.delta.data();
-    const ContactParams* table = w.pair_params.data();
-    const std::int32_t* param = c.param.data();
-    double* troll = c.troll.data();
-    const double dt = w.dt;
-    const bool one_material = w.n_materials == 1;
-    const ContactParams prm = table[0];
-    // the torque on i of a pair from its two grains' records; pairs without a positive
-    // normal force carry none
-    auto torque = [=](const ContactParams& pr, auto f, auto d, const auto* A, const auto* B) __attribute__((always_inline)) {
-      using T = std::decay_t<decltype(f)>;
-      // A, B: (r, spin_pred, contacts, inv_i) of i and j; k.spin stays 0: the laws act on
-      // the predicted relative spin
-      const T ri = A[0], rj = B[0];
-      KinematicsT<T> k{};
-      k.delta = d; k.dt = dt;
-      k.r_eff = ri * rj / (ri + rj); k.r_lever = 2.0 * k.r_eff;
-      const T share = select(A[2] > B[2], A[2], B[2]);
-      const RollingInputT<T> in{f, A[1] - B[1], (A[3] + B[3]) * share};
-      const T m = Model::Rolling::torque(pr.rolling, k, in);
-      return select(f <= splat<T>(0.0), splat<T>(0.0), m);  // on j: -m (equal and opposite)
-    };
-    auto one = [=](std::size_t p) __attribute__((always_inline)) {
-      const RollGrain& a = rg[pi[p]];
-      const RollGrain& b = rg[pj[p]];
-      const double A[4] = {a.r, a.spin_pred, a.contacts, a.inv_i};
-      const double B[4] = {b.r, b.spin_pred, b.contacts, b.inv_i};
-      troll[p] = torque(table[param[p]], force[p].fn, dl[p], A, B);
-    };
-    // pairs p0 .. p1 - 1: simd_width at a time when they share one material, the rest alone
-    return [=](std::size_t p0, std::size_t p1) __attribute__((always_inline)) {
-      constexpr std::size_t W = simd_width;
-      std::size_t p = p0;
-      if (one_material)
-        for (; p + W <= p1; p += W) {
-          const double* ra[W]; const double* rb[W];
-#pragma GCC unroll 8
-          for (std::size_t l = 0; l < W; ++l) { ra[l] = &rg[pi[p + l]].r; rb[l] = &rg[pj[p + l]].r; }
-          const double* rf[W];
-#pragma GCC unroll 8
-          for (std::size_t l = 0; l < W; ++l) rf[l] = &force[p + l].fx;
-          vdouble A[4], B[4], F[4];
-          gather4(ra, 0, A); gather4(rb, 0, B); gather4(rf, 0, F);
-          store(troll + p, torque(prm, F[3], load(dl + p), A, B));
-        }
-      for (; p < p1; ++p) one(p);
-    };
-  }
-
-  static auto add_rolling(World& w) {
-    const RollGrain* rg = w.roll.data();
-    const double* troll = w.cg.troll.data();
-    const std::uint32_t* off = w.by_grain.offset.data();
-    const std::uint32_t* ent = w.by_grain.entry.data();
-    const std::uint32_t* woff = w.wall_offset.data();
-    const index_t* wwall = w.wwall.data();
-    const Wall* walls = w.walls.data();
-    const double* wfn = w.cw.fn.data(); const double* wdl = w.cw.delta.data();
-    double* wtroll = w.cw.troll.data();
-    double* gt = w.g.torque.data();
-    const double dt = w.dt;
-    auto add_walls = [=](std::size_t k, double tk) __attribute__((noinline)) {
-      for (std::uint32_t q = woff[k]; q < woff[k + 1]; ++q) {
-        if (wfn[q] <= 0.0) { wtroll[q] = 0.0; continue; }
-        ContactKinematics kin{};
-        const RollGrain& a = rg[k];
-        kin.delta = wdl[q]; kin.dt = dt; kin.r_eff = a.r; kin.r_lever = a.r;
-        const RollingInput in{wfn[q], a.spin_pred, a.inv_i * a.contacts};  // the wall does not turn
-        wtroll[q] = Model::Rolling::torque(walls[wwall[q]].params.rolling, kin, in);
-        tk += wtroll[q];
-      }
-      return tk;
-    };
-    return [=](std::size_t k) __attribute__((always_inline)) {
-      // times +1 as i, -1 as j: exact, the bits of t + m and t - m, without a branch on the
-      // side (which is unpredictable)
-      constexpr double sign[2] = {1.0, -1.0};
-      double t = 0;
-      for (std::uint32_t e = off[k]; e < off[k + 1]; ++e) t += troll[ent[e] >> 1] * sign[ent[e] & 1u];
-      const double tk = gt[k] + t;
-      gt[k] = __builtin_expect(woff[k] != woff[k + 1], 0) ? add_walls(k, tk) : tk;
-    };
-  }
-
-  // Stages 4 and 5 in one sweep (see above). Each thread sweeps its own range of grains
-  // [a, e): (0) stage 4 for its first `reach` grains; (1) the sweep: stage 4 block by block,
-  // the pair torques `reach` grains behind it (the last ones read the next range's first
-  // `reach` records, written in phase 0), the sums behind those; (2) the sums of its first
-  // `reach` grains, whose pairs with the previous range are done once phase 1 is.
-  // The ranges are the threads' grains of the step (World::team, core/parallel.hpp). If one
-  // is shorter than `reach` (a small or unsorted scene) it runs the stages one after the
-  // other, as does sweep = false (the unit test that compares the two).
-  static bool sweeps(const World& w) {
-    return std::size_t(w.by_grain.reach) + 1 <= w.team.shortest();
-  }
-  // Kick (true: a step nobody observes): stages 6-7 in the same sweep, each block of grains
-  // once its torques are complete, and `bad` is set if a state is not finite.
-  template <bool Kick = false>
-  static void gather_and_roll(World& w, bool sweep = true, int* bad = nullptr) {
-    auto sums = grain_sums(w);
-    auto torques = pair_torques(w);
-    auto roll_sums = add_rolling(w);
-    const auto kick = kick_drift(w);
-    const std::uint32_t* row = w.by_grain.row.data();
-    const std::size_t reach = std::size_t(w.by_grain.reach);
-    if (!sweep || !sweeps(w)) {
-      each_grain(w, sums);
-      team_for(w.team, [=](std::size_t a, std::size_t e) __attribute__((always_inline)) {
-        torques(row[a], row[e]);  // the pairs whose first grain is one of the thread's
-      });
-      each_grain(w, roll_sums);
-      wall_loads(w);
-      if constexpr (Kick) finish_step<false>(w, *bad);
-      return;
-    }
-    // 1024 grains a block: their records (about 300 kB) stay in the 1 MB L2 between the
-    // parts of the sweep. Against 256 (session 9, thesis, one thread, 6 alternated pairs on
-    // both vCPUs): 0.965 at N 72000 and at 4500, 11 of 12 pairs faster; two threads at 18000
-    // 0.985. The same bits (a block changes only the interleaving of independent work).
-    constexpr std::size_t block = 1024;
-    int not_finite = 0;
-    team_phases(w.team, 3, [=, &not_finite](std::size_t a, std::size_t e, int phase) __attribute__((always_inline)) {
-      const std::size_t head = std::min(a + reach, e);
-      auto kd = kick;
-      // stages 6-7 for grains [k0, k1), whose torques are complete
-      auto move = [&](std::size_t k0, std::size_t k1) __attribute__((always_inline)) {
-        if constexpr (Kick) {
-          int f = 0;
-#pragma omp simd reduction(| : f)
-          for (std::size_t k = k0; k < k1; ++k) f |= kd(k);
-          if (f) {
-#pragma omp atomic update
-            not_finite |= f;
-          }
-        }
-      };
-      if (phase == 0) {
-        for (std::size_t k = a; k < head; ++k) sums(k);
-      } else if (phase == 1) {
-        std::size_t g = head, p = a, s = head;
-        while (p < e) {
-          const std::size_t g1 = std::min(g + block, e);
-          for (std::size_t k = g; k < g1; ++k) sums(k);
-          g = g1;
-          const std::size_t p1 = g == e ? e : g - reach;
-          torques(row[p], row[p1]);
-          p = p1;
-          const std::size_t s0 = s;
-          for (; s < p; ++s) roll_sums(s);
-          // the sums ahead read only grains not yet moved (k >= g > s)
-          move(s0, s);
-        }
-      } else {
-        for (std::size_t k = a; k < head; ++k) roll_sums(k);
-        move(a, head);
-      }
-    });
-    wall_loads(w);
-    if constexpr (Kick) *bad |= not_finite;
-  }
-
-  // The body of stages 6-7 for grain k: kick and drift; the accelerations are kept for the
+  // The body of stages 5-6 for grain k: kick and drift; the accelerations are kept for the
   // next estimate (eq. 2.20). Returns 1 if the grain's state is not finite.
   static auto kick_drift(World& w) {
     Grains& g = w.g;
@@ -550,15 +380,11 @@ struct Stepper {
     };
   }
 
-  // Stages 6-7, with stage 4 first, grain block by grain block, if Gather (a model without
-  // rolling resistance, on a step nobody observes): a block's forces are still in cache when
-  // it moves. Each grain gets the operations of the stages in turn: the same bits.
-  // (Packing the next step's grains in the same pass, into a second buffer so that
-  // World::pair_state still sees this step's, was 14 % faster at N 18000 but 9 % slower at
-  // 72000, where the second buffer no longer fits in the cache; not kept.)
+  // Stages 5-6, with stage 4 first, grain block by grain block, if Gather (a step nobody
+  // observes): a block's forces are still in cache when it moves. Each grain gets the
+  // operations of the stages in turn: the same bits.
   template <bool Gather>
   static void finish_step(World& w, int& bad) {
-    static_assert(!(Gather && Model::Rolling::active), "stage 5 comes between stages 4 and 6");
     auto sums = [&w] {
       if constexpr (Gather) return grain_sums(w);
       else return [](std::size_t) {};
@@ -593,37 +419,28 @@ struct Stepper {
     w.pairs_evaluated = true;
   }
 
-  // Stages 4-5 (stage 5 only with rolling resistance). sweep = false runs stages 4 and 5 of a
-  // rolling model in turn (gather_and_roll; the unit test compares them).
-  static void grain_loads(World& w, bool sweep = true) {
-    if constexpr (Model::Rolling::active) gather_and_roll(w, sweep);
-    else gather(w);
-  }
-
-  // Forces at the current positions (stages 1-5), without advancing time.
-  static StepFlags forces(World& w, bool sweep = true) {
+  // Forces at the current positions (stages 1-4), without advancing time.
+  static StepFlags forces(World& w) {
     StepFlags f;
     w.team.plan(w.n_grains());
     contact_stage(w, f);
-    grain_loads(w, sweep);
+    gather(w);
     w.team.learn();
     return f;
   }
 
   // One step. `observe(w)` is called at t_k if `observed` (a caller that samples only some
-  // steps says which); on the other steps stages 6 and 7 run in the pass of stage 4
-  // (finish_step) or of stages 4 and 5 (gather_and_roll). Either way the same bits.
+  // steps says which); on the other steps stages 5 and 6 run in the pass of stage 4
+  // (finish_step). Either way the same bits.
   template <class Observer>
   static StepFlags step(World& w, Observer&& observe, bool observed = true) {
     StepFlags f;
     w.team.plan(w.n_grains());
     contact_stage(w, f);
     if (observed) {
-      grain_loads(w);
+      gather(w);
       observe(w);
       finish_step<false>(w, f.not_finite);
-    } else if constexpr (Model::Rolling::active) {
-      gather_and_roll<true>(w, true, &f.not_finite);
     } else {
       finish_step<true>(w, f.not_finite);
     }

@@ -14,14 +14,15 @@ PairState World::pair_state(std::size_t p) const {
   if (!geo.touch) return s;
   s.delta = geo.delta;
   s.fn = cg.normal_force(p); s.ft = cg.force[p].ft;
-  s.torque = cg.troll.empty() ? 0.0 : cg.troll[p];
+  s.torque = cg.torque_i(p);
+  s.torque_j = cg.torque_j(p);
   s.slipping = cg.slip[p] != 0;
   return s;
 }
 
 PairState World::wall_state(std::size_t q) const {
-  return PairState{cw.delta[q], cw.nx[q], cw.ny[q], cw.fn[q], cw.ft[q], cw.troll.empty() ? 0.0 : cw.troll[q],
-                   cw.slip[q] != 0};
+  const double m = cw.troll.empty() ? 0.0 : cw.troll[q];
+  return PairState{cw.delta[q], cw.nx[q], cw.ny[q], cw.fn[q], cw.ft[q], m, -m, cw.slip[q] != 0};
 }
 
 std::vector<ContactRecord> World::contact_records(bool include_walls) const {

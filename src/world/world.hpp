@@ -1,6 +1,7 @@
 // The simulated world: grains, walls, the pair lists with their per-contact arrays, and the
 // clock. Plain data; the step (world/step.hpp) and the builder (world/build_world.hpp) act
-// on it. Per-contact arrays are aligned with the sorted pair lists (brief, point 4).
+// on it. Per-contact arrays are flat and aligned with the sorted pair lists, so the same input
+// gives the same bits (docs/architecture.md).
 #pragma once
 #include "contact/contact_params.hpp"
 #include "core/contact_record.hpp"
@@ -26,51 +27,57 @@ struct alignas(64) HotGrain {
 };
 
 // What the gather reads of a grain pair: the contact force on i (on j it is the opposite),
-// the tangential force Ft, and the normal force Fn (zeros where the grains are apart). One
-// record per pair, read by both grains: the gather multiplies it by (1, 1, r_i, 1) for i and
-// (-1, -1, r_j, 1) for j, which gives exactly the products and sums of a record per side (each
-// grain's torque is its own radius times Ft, eq. 2.14) from half the memory. With rolling
-// resistance the gather turns the last field into 1 where Fn > 0 before it sums, so the same
-// sum counts each grain's loaded contacts z for the limiter, and the rolling pass reads Fn
-// here too (no array of its own: 8 bytes a pair less to write and to read back).
+// the tangential force Ft, and a fourth field q. One record per pair, read by both grains:
+// the gather multiplies it by (1, 1, r_i, 1) for i and (-1, -1, r_j, s) for j, which gives
+// exactly the products and sums of a record per side (each grain's torque is its own radius
+// times Ft, eq. 2.14) from half the memory.
+//   Without rolling resistance q is the normal force Fn (s = 1; the gather ignores its sum).
+//   With rolling resistance q is the rolling torque on i, M_i, and s = -1, so the sum of the
+//   last field is the grain's rolling torque (on j it is -M_i for a couple; with each grain's
+//   own lever the j side reads its own torque from PairArrays::mj). Fn is then kept in
+//   PairArrays::fn for the measurements.
 struct PairForce {
-  double fx, fy, ft, fn;
+  double fx, fy, ft, q;
 };
 
-// What the rolling pass (stage 5) reads of a grain, written by the gather (stage 4) as one
-// record of four doubles (two grains per cache line): radius, the spin predicted at the end of
-// the step under every other torque, the number of loaded contacts z, and 1/I. The rolling
-// laws act on the predicted relative spin only (rolling_params.hpp, stop_limit), so the spin
-// at the integer step is not copied here.
-struct alignas(32) RollGrain {
-  double r, spin_pred, contacts, inv_i;
+// Which per-pair arrays a model keeps (the rest stay empty and cost nothing).
+struct PairLayout {
+  bool ds = false;     // tangential spring history (visco-elastic, stick-slip)
+  bool fn = false;     // Fn apart from the record (models with rolling resistance)
+  bool theta = false;  // rolling spring history (shifted-normal law)
+  bool mj = false;     // torque on j apart from the record (shifted-normal law, own lever)
 };
 
 // What the step keeps of each grain pair, aligned with World::pairs, and nothing more: the
-// force record the gather reads, the tangential spring history, the slip flag, and for
-// rolling models the overlap the rolling pass reads and the torque it writes. The normal is
-// not stored, nor the overlap without rolling: World::pair_state recomputes them from the
-// packed grains (contact_geometry, the kernel's own operations), so a measurement sees the
-// bits the laws saw.
+// force record the gather reads, the spring histories, the slip flag. The normal and the
+// overlap are not stored: World::pair_state recomputes them from the packed grains
+// (contact_geometry, the kernel's own operations), so a measurement sees the bits the laws saw.
 struct PairArrays {
   std::vector<PairForce> force;
   std::vector<double> ds;                     // tangential spring history (empty if none)
-  std::vector<double> delta;                  // rolling models only: read by the rolling pass
-  std::vector<double> troll;                  // rolling models only: torque on i (on j: -troll)
+  std::vector<double> fn;                     // rolling models only: the normal force
+  std::vector<double> theta;                  // rolling spring history (empty if none)
+  std::vector<double> mj;                     // own lever only: rolling torque on j
   // 1 when slipping. An int, not a byte: a byte store may alias anything, so in the pair
   // loop it made the compiler reload every captured pointer after it.
   std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // index into World::pair_params
-  double normal_force(std::size_t p) const { return force[p].fn; }
+  bool rolling = false;                       // force[p].q is M_i, not Fn
+  double normal_force(std::size_t p) const { return rolling ? fn[p] : force[p].q; }
+  double torque_i(std::size_t p) const { return rolling ? force[p].q : 0.0; }
+  double torque_j(std::size_t p) const { return rolling ? (mj.empty() ? -force[p].q : mj[p]) : 0.0; }
   // The storage is kept and grows with headroom (core/reuse.hpp): the pair count creeps up
   // from one rebuild to the next. Everything is zeroed; a rebuild then carries the spring
-  // history over into `ds` (neighbour_update.cpp).
-  void resize(std::size_t n, bool history, bool rolling) {
+  // histories over (neighbour_update.cpp).
+  void resize(std::size_t n, const PairLayout& l) {
     assign_reusing(force, n, PairForce{0, 0, 0, 0});
-    for (auto* v : {&delta, &troll}) assign_reusing(*v, rolling ? n : 0, 0.0);
     assign_reusing(param, n, std::int32_t{0});
-    assign_reusing(ds, history ? n : 0, 0.0);
+    assign_reusing(ds, l.ds ? n : 0, 0.0);
+    assign_reusing(fn, l.fn ? n : 0, 0.0);
+    assign_reusing(theta, l.theta ? n : 0, 0.0);
+    assign_reusing(mj, l.mj ? n : 0, 0.0);
     assign_reusing(slip, n, std::int32_t{0});
+    rolling = l.fn;
   }
 };
 
@@ -78,13 +85,15 @@ struct PairArrays {
 struct ContactArrays {
   std::vector<double> fn, ft, delta, nx, ny;  // force magnitudes, overlap, normal
   std::vector<double> fx, fy, ti;             // force on the grain, its torque
-  std::vector<double> troll;                  // rolling torque on the grain
+  std::vector<double> troll;                  // rolling torque on the grain (rolling models)
   std::vector<double> ds;                     // tangential spring history (empty if none)
+  std::vector<double> theta;                  // rolling spring history (empty if none)
   std::vector<std::int32_t> slip;             // 1 when slipping
-  void resize(std::size_t n, bool history, bool rolling) {
+  void resize(std::size_t n, const PairLayout& l) {
     for (auto* v : {&fn, &ft, &delta, &nx, &ny, &fx, &fy, &ti}) assign_reusing(*v, n, 0.0);
-    assign_reusing(troll, rolling ? n : 0, 0.0);
-    assign_reusing(ds, history ? n : 0, 0.0);
+    assign_reusing(troll, l.fn ? n : 0, 0.0);
+    assign_reusing(ds, l.ds ? n : 0, 0.0);
+    assign_reusing(theta, l.theta ? n : 0, 0.0);
     assign_reusing(slip, n, std::int32_t{0});
   }
 };
@@ -93,13 +102,15 @@ struct ContactArrays {
 // writes into pages the process already has (core/reuse.hpp).
 struct RebuildScratch {
   std::vector<std::uint64_t> old_keys, keys;  // pair keys of the old and the new list
-  std::vector<double> old_ds, old_wds;        // the old lists' spring history (grain, wall)
+  std::vector<double> old_ds, old_wds;        // the old lists' tangential spring history (grain, wall)
+  std::vector<double> old_theta, old_wtheta;  // the old lists' rolling spring history (grain, wall)
 };
 
 // A grain pair as the last contact stage saw it (cold: for measurements and checks).
 struct PairState {
   double delta = 0, nx = 0, ny = 0;   // overlap (0 when apart), normal from i towards j (also when apart)
   double fn = 0, ft = 0, torque = 0;  // forces, rolling torque on i
+  double torque_j = 0;                // rolling torque on j (-torque unless each grain has its own lever)
   bool slipping = false;
 };
 
@@ -112,7 +123,6 @@ struct World {
   std::vector<double> body_ax, body_ay;   // per-grain body acceleration; empty: no body force
   std::vector<double> ax, ay, alpha;      // accelerations of the last step (thesis eq. 2.20)
   std::vector<HotGrain> hot;              // packed copy for the pair loop, rewritten each step
-  std::vector<RollGrain> roll;           // what the rolling pass reads of a grain (stage 4 writes it)
   std::vector<Wall> walls;
 
   // neighbours
@@ -140,13 +150,14 @@ struct World {
   double max_overlap_fraction = 0.5;
   Vec2 gravity = Vec2::Zero();
 
-  // energy bookkeeping (issue 2 probes): work of walls and body forces is integrated,
-  // the dissipated work follows from the balance.
+  // energy bookkeeping: the work of the walls is integrated, the dissipated work follows
+  // from the balance.
   double work_walls = 0.0;
 
   // models in use (the step is instantiated for them once, world/model_dispatch.hpp)
   TangentialLawKind tangential = TangentialLawKind::visco_elastic;
   RollingLawKind rolling = RollingLawKind::none;
+  RollingLeverKind rolling_lever = RollingLeverKind::harmonic;
   bool clip_normal = true;
 
   std::size_t n_grains() const { return g.size(); }
@@ -156,6 +167,11 @@ struct World {
   bool has_history() const { return tangential == TangentialLawKind::visco_elastic ||
                                      tangential == TangentialLawKind::stick_slip; }
   bool has_rolling() const { return rolling != RollingLawKind::none; }
+  bool has_rolling_history() const { return rolling == RollingLawKind::shifted_normal; }
+  PairLayout pair_layout() const {
+    return {has_history(), has_rolling(), has_rolling_history(),
+            has_rolling_history() && rolling_lever == RollingLeverKind::own};
+  }
 
   // Cold views for measurements, probes and snapshots.
   std::vector<ContactRecord> contact_records(bool include_walls = true) const;

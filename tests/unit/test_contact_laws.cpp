@@ -1,6 +1,6 @@
-// Each contact law as a pure function of (parameters, kinematics, history), tested alone
-// (brief, point 2; issue 2 "How we will check it").
+// Each contact law as a pure function of (parameters, kinematics, history), tested alone.
 #include "contact/contact_model.hpp"
+#include "contact/contact_params.hpp"
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <vector>
@@ -108,38 +108,122 @@ BOOST_AUTO_TEST_CASE(coulomb_and_visco_plastic) {
   BOOST_TEST(TangentialViscoPlastic::force(p, kin(1.0, 1e-6), h, 0.4).ft == -0.45 * 0.4, boost::test_tools::tolerance(1e-15));
 }
 
-BOOST_AUTO_TEST_CASE(shifted_normal_torque_never_reverses_spin_within_a_step) {
-  // thesis eq. 4.5-4.6; the limiter of rolling_params.hpp: |M| dt inv_i_sum <= |spin_pred|
-  RollingParams rp{0.0, 0.5};
-  const double fn = 2.0, dt = 1e-6, inv_i = 1.0 / 1.6e-8;
-  for (double spin : {1e-9, 1e-6, 1e-3, -1e-3, 1.0, -10.0, 0.0}) {
-    const RollingInput in{fn, spin, inv_i};
-    const double m = RollingShiftedNormal::torque(rp, kin(0, dt, 1e-6), in);
-    const double after = spin + m * dt * inv_i;
-    BOOST_TEST(after * spin >= 0.0);  // same sign or zero: never reversed
-    BOOST_TEST(std::fabs(after) <= std::fabs(spin));
-    // and never above lambda Fn
-    const double lambda = shifted_normal_lever(0.5, 2e-3, 1e-6);
-    BOOST_TEST(std::fabs(m) <= lambda * fn * (1 + 1e-15));
+namespace {
+// The thesis contact (Table 3.2 stiffnesses), pressed by delta, spinning at `spin` relative.
+ContactParams thesis_contact(double psi = 0.5, double stiffness = 1.0) {
+  ContactParams c;
+  c.normal = {1.2e7, 41.38};
+  c.tangential = table_3_2_tangential();
+  c.rolling.psi = psi;
+  c.rolling.stiffness = stiffness;
+  return c;
+}
+ContactKinematics rolling_kin(double ri, double rj, double delta, double spin, double dt) {
+  ContactKinematics k{};
+  k.delta = delta; k.spin = spin; k.dt = dt; k.ri = ri; k.rj = rj;
+  k.r_eff = rj > 0 ? ri * rj / (ri + rj) : ri;
+  k.r_lever = rj > 0 ? 2.0 * k.r_eff : ri;
+  return k;
+}
+}  // namespace
+
+// The rolling spring of the shifted-normal law (thesis eq. 4.5-4.6 regularised; Ai et al. 2011
+// type C): elastic M = -k_r theta_r below the cap, exactly lambda Fn once the contact rolls,
+// elastic again on reversal, and the cap on the other side after a reversal of 2 theta_cap.
+BOOST_AUTO_TEST_CASE(shifted_normal_spring_is_elastic_then_capped_at_lambda_fn) {
+  using Law = RollingShiftedNormal<LeverHarmonic>;
+  const ContactParams c = thesis_contact();
+  const double ri = 0.6e-3, rj = 0.9e-3, delta = 2e-6, fn = 1.2e7 * delta, dt = 1e-7;
+  const auto k0 = rolling_kin(ri, rj, delta, 0.0, dt);
+  const double kr = Law::stiffness(c, k0.r_eff);
+  BOOST_TEST(kr == 9.6e6 * k0.r_eff * k0.r_eff, boost::test_tools::tolerance(1e-15));
+  const double cap = shifted_normal_lever(0.5, 2.0 * k0.r_eff, delta) * fn;
+  // eq. 4.6 written out: lambda = psi sqrt(r^2 - (r - delta/2)^2)
+  const double r = 2.0 * k0.r_eff;
+  BOOST_TEST(cap == 0.5 * std::sqrt(r * r - (r - 0.5 * delta) * (r - 0.5 * delta)) * fn,
+             boost::test_tools::tolerance(1e-9));
+  const double theta_cap = cap / kr;
+  const double spin = theta_cap / (100.0 * dt);  // the cap is reached after 100 steps
+  RollingHistory h;
+  for (int n = 1; n <= 99; ++n) {
+    const RollingTorque m = Law::torque(c, rolling_kin(ri, rj, delta, spin, dt), fn, h);
+    BOOST_TEST(m.mi == -kr * h.theta);       // elastic: M_i = -k_r theta_r
+    BOOST_TEST(m.mj == -m.mi);                // a couple
+    BOOST_TEST(h.theta == n * spin * dt, boost::test_tools::tolerance(1e-12));
   }
-  // a large spin gets the full lambda Fn (eq. 4.5), lambda = psi sqrt(r^2 - (r - delta/2)^2)
-  const double lam = 0.5 * std::sqrt(2e-3 * 2e-3 - (2e-3 - 0.5e-6) * (2e-3 - 0.5e-6));
-  BOOST_TEST(shifted_normal_lever(0.5, 2e-3, 1e-6) == lam, boost::test_tools::tolerance(1e-12));
-  const double m = RollingShiftedNormal::torque(rp, kin(0, dt, 1e-6), RollingInput{fn, 100.0, inv_i});
-  BOOST_TEST(m == -lam * fn, boost::test_tools::tolerance(1e-12));
+  for (int n = 0; n < 50; ++n) {
+    const RollingTorque m = Law::torque(c, rolling_kin(ri, rj, delta, spin, dt), fn, h);
+    if (n >= 2) BOOST_TEST(m.mi == -cap);  // rolling: exactly lambda Fn against the relative spin
+  }
+  // reversal: elastic unloading through zero, then the opposite cap
+  int elastic = 0;
+  for (int n = 0; n < 300; ++n) {
+    const RollingTorque m = Law::torque(c, rolling_kin(ri, rj, delta, -spin, dt), fn, h);
+    if (std::fabs(m.mi) < cap) ++elastic;
+    if (n >= 250) BOOST_TEST(m.mi == cap);
+  }
+  BOOST_TEST(elastic >= 199);  // 2 theta_cap of elastic travel, 200 steps less round-off
+  BOOST_TEST(elastic <= 201);
+  // unloaded contact: no torque, and the spring forgets
+  const RollingTorque m0 = Law::torque(c, rolling_kin(ri, rj, delta, spin, dt), 0.0, h);
+  BOOST_TEST(m0.mi == 0.0);
+  BOOST_TEST(h.theta == 0.0);
 }
 
-BOOST_AUTO_TEST_CASE(viscous_rolling_is_proportional_and_limited) {
-  RollingParams rp{1e-3, 0.5};
-  const auto k = kin(0, 1e-6);
-  // eq. 2.16-2.17: T = -D_r r_eff spin, far from the limiter
-  const double m = RollingViscous::torque(rp, k, RollingInput{1.0, 2.0, 1.0});
-  BOOST_TEST(m == -1e-3 * 1e-3 * 2.0, boost::test_tools::tolerance(1e-14));
-  // a huge damping stops the spin but does not reverse it
-  RollingParams big{1e9, 0.5};
-  const double inv_i = 1e6;
-  const double mb = RollingViscous::torque(big, k, RollingInput{1.0, 2.0, inv_i});
-  BOOST_TEST(2.0 + mb * 1e-6 * inv_i == 0.0, boost::test_tools::tolerance(1e-12));
+// Sustained rolling: whatever the rate (six decades) and the time step, the torque at a
+// rolling contact is lambda Fn to round-off, for contacts of different lambda Fn. (A cap that
+// stops the spin within a step scales like I w / dt instead: rate- and dt-dependent.)
+BOOST_AUTO_TEST_CASE(shifted_normal_torque_is_lambda_fn_at_every_rate_and_dt) {
+  const ContactParams c = thesis_contact();
+  struct Pair { double ri, rj, delta; };
+  const Pair pairs[] = {{0.5e-3, 0.5e-3, 1e-6}, {0.5e-3, 1.0e-3, 4e-6}, {1.0e-3, 0.0, 8e-6}};
+  for (const Pair& pr : pairs)
+    for (double dt : {1e-7, 2.5e-8})
+      for (double spin : {1e-3, 1.0, 1e3, -1e-3, -1e3}) {
+        using Harm = RollingShiftedNormal<LeverHarmonic>;
+        using Own = RollingShiftedNormal<LeverOwn>;
+        const double fn = 1.2e7 * pr.delta;
+        const auto k = rolling_kin(pr.ri, pr.rj, pr.delta, spin, dt);
+        const double cap = shifted_normal_lever(0.5, k.r_lever, pr.delta) * fn;
+        const double cap_i = shifted_normal_lever(0.5, pr.ri, pr.delta) * fn;
+        const double cap_j = pr.rj > 0 ? shifted_normal_lever(0.5, pr.rj, pr.delta) * fn : 0.0;
+        // enough steps to roll past the elastic angle of the larger cap
+        const double theta_cap = std::max(cap, std::max(cap_i, cap_j)) / Harm::stiffness(c, k.r_eff);
+        const long steps = long(theta_cap / (std::fabs(spin) * dt)) + 3;
+        if (steps > 2000000) continue;  // the slowest rate at the finest dt: covered by the others
+        RollingHistory hh, ho;
+        RollingTorque mh, mo;
+        for (long n = 0; n < steps; ++n) {
+          mh = Harm::torque(c, k, fn, hh);
+          mo = Own::torque(c, k, fn, ho);
+        }
+        const double s = spin > 0 ? 1.0 : -1.0;
+        BOOST_TEST(mh.mi == -s * cap, boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(mh.mj == s * cap, boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(mo.mi == -s * cap_i, boost::test_tools::tolerance(1e-9));
+        if (pr.rj > 0) BOOST_TEST(mo.mj == s * cap_j, boost::test_tools::tolerance(1e-9));
+      }
+}
+
+// Eq. 4.6 at the limits: no overlap gives no lever; psi scales it linearly.
+BOOST_AUTO_TEST_CASE(shifted_normal_lever_of_eq_4_6) {
+  const double lam = 0.5 * std::sqrt(2e-3 * 2e-3 - (2e-3 - 0.5e-6) * (2e-3 - 0.5e-6));
+  BOOST_TEST(shifted_normal_lever(0.5, 2e-3, 1e-6) == lam, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(shifted_normal_lever(1.0, 2e-3, 1e-6) == 2.0 * lam, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(shifted_normal_lever(0.5, 2e-3, 0.0) == 0.0);
+  BOOST_TEST(shifted_normal_lever(0.5, 2e-3, -1e-6) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(viscous_rolling_is_proportional_to_the_rolling_velocity) {
+  ContactParams c;
+  c.rolling = {1e-3, 0.5, 1.0};
+  NoHistory h;
+  const auto k = rolling_kin(2e-3, 2e-3, 1e-6, 2.0, 1e-6);
+  // eq. 2.16-2.17: T = -D_r w', w' = r_eff (omega_i - omega_j)
+  const RollingTorque m = RollingViscous::torque(c, k, 1.0, h);
+  BOOST_TEST(m.mi == -1e-3 * 1e-3 * 2.0, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(m.mj == -m.mi);
+  BOOST_TEST(RollingViscous::torque(c, k, 0.0, h).mi == 0.0);  // no load, no torque
 }
 
 BOOST_AUTO_TEST_SUITE_END()

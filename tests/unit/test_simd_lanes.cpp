@@ -25,7 +25,7 @@ struct Draw {
 // One random contact: radii 0.3-0.7 mm, centre distance within +-1e-4 of touching.
 struct Contact {
   double x[12];
-  double ds;
+  double ds, theta;
 };
 
 Contact draw_contact(Draw& d) {
@@ -37,6 +37,7 @@ Contact draw_contact(Draw& d) {
   c.x[4] = ri; c.x[5] = rj;
   for (int q = 6; q < 12; ++q) c.x[q] = 0.1 * d();
   c.ds = 2e-7 * d();
+  c.theta = 2e-3 * d();  // about the rolling spring's angle at its cap: some contacts roll
   return c;
 }
 
@@ -51,45 +52,41 @@ void check_model(const char* name) {
   for (int it = 0; it < 20000; ++it) {
     Contact c[simd_width];
     vdouble v[12];
-    double ds0[simd_width];
+    double ds0[simd_width], th0[simd_width];
     for (int l = 0; l < simd_width; ++l) {
       c[l] = draw_contact(d);
       for (int q = 0; q < 12; ++q) v[q][l] = c[l].x[q];
       ds0[l] = c[l].ds;
+      th0[l] = c[l].theta;
     }
     typename Model::template HistoryT<vdouble> hv{};
+    typename Model::template RollHistoryT<vdouble> rhv{};
     if constexpr (Model::has_history) hv.ds = load(ds0);
+    if constexpr (Model::has_roll_history) rhv.theta = load(th0);
     int flag_v = 0;
     detail::PairResultT<vdouble> rv{};
     const vmask tv = detail::pair_kernel<Model, false>(prm, v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-                                                       v[7], v[8], v[9], v[10], v[11], 1e-6, hv, 0.5,
+                                                       v[7], v[8], v[9], v[10], v[11], 1e-6, hv, rhv, 0.5,
                                                        flag_v, rv);
-    // rolling torque of the lanes from their own results
-    KinematicsT<vdouble> kv{};
-    kv.delta = rv.delta; kv.dt = 1e-6; kv.r_eff = v[4] * v[5] / (v[4] + v[5]); kv.r_lever = 2.0 * kv.r_eff;
-    kv.spin = v[8] - v[11];
-    const RollingInputT<vdouble> iv{rv.fn, v[8] - v[11], vdouble{} + 3e6};
-    const vdouble mv = Model::Rolling::torque(prm.rolling, kv, iv);
     for (int l = 0; l < simd_width; ++l) {
       const double* x = c[l].x;
       typename Model::template HistoryT<double> h{};
+      typename Model::template RollHistoryT<double> rh{};
       if constexpr (Model::has_history) h.ds = ds0[l];
+      if constexpr (Model::has_roll_history) rh.theta = th0[l];
       int flag = 0;
       detail::PairResultT<double> r{};
       const bool t = detail::pair_kernel<Model, false>(prm, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7],
-                                                       x[8], x[9], x[10], x[11], 1e-6, h, 0.5, flag, r);
+                                                       x[8], x[9], x[10], x[11], 1e-6, h, rh, 0.5, flag, r);
       bool ok = t == (tv[l] != 0);
       if constexpr (Model::has_history) ok = ok && same(h.ds, hv.ds[l]);
+      if constexpr (Model::has_roll_history) ok = ok && same(rh.theta, rhv.theta[l]);
       if (t) {
-        ContactKinematics k{};
-        k.delta = r.delta; k.dt = 1e-6; k.r_eff = x[4] * x[5] / (x[4] + x[5]); k.r_lever = 2.0 * k.r_eff;
-        k.spin = x[8] - x[11];
-        const double m = Model::Rolling::torque(prm.rolling, k, RollingInput{r.fn, x[8] - x[11], 3e6});
         ok = ok && same(r.fn, rv.fn[l]) && same(r.ft, rv.ft[l]) && same(r.nx, rv.nx[l]) &&
              same(r.ny, rv.ny[l]) && same(r.delta, rv.delta[l]) && r.slip == (rv.slip[l] != 0) &&
-             same(m, mv[l]);
+             same(r.mi, rv.mi[l]) && same(r.mj, rv.mj[l]);
         slipping += r.slip;
-        turning += m != 0.0;
+        turning += r.mi != 0.0;
         ++compared;
       } else {
         ++apart;
@@ -112,7 +109,8 @@ BOOST_AUTO_TEST_SUITE(simd)
 
 BOOST_AUTO_TEST_CASE(lanes_give_the_same_bits_as_one_contact) {
   check_model<ContactModel<true, TangentialViscoElastic, RollingNone>>("visco_elastic");
-  check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormal>>("stick_slip + shifted_normal");
+  check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormal<LeverHarmonic>>>("stick_slip + shifted_normal");
+  check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormal<LeverOwn>>>("stick_slip + shifted_normal, own lever");
   check_model<ContactModel<true, TangentialViscoPlastic, RollingViscous>>("visco_plastic + viscous");
   check_model<ContactModel<true, TangentialCoulomb, RollingNone>>("coulomb");
   check_model<ContactModel<false, TangentialViscoElastic, RollingNone>>("visco_elastic, unclipped normal");

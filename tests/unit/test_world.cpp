@@ -111,7 +111,10 @@ BOOST_AUTO_TEST_CASE(rebuild_reuses_the_pair_storage_and_carries_the_history) {
   std::size_t loaded = 0;
   for (double d : w.cg.ds) loaded += d != 0.0;
   BOOST_TEST(loaded > 100u);  // springs are loaded, so the carry-over is tested
-  const std::vector<double> ds = w.cg.ds, wds = w.cw.ds;
+  std::size_t rolled = 0;
+  for (double th : w.cg.theta) rolled += th != 0.0;
+  BOOST_TEST(rolled > 100u);  // rolling springs are loaded too
+  const std::vector<double> ds = w.cg.ds, wds = w.cw.ds, th = w.cg.theta, wth = w.cw.theta;
   const std::vector<index_t> pi = w.pairs.i, pj = w.pairs.j;
   const PairForce* force = w.cg.force.data();
   for (int k = 0; k < 3; ++k) {  // an odd count: the history ends in the scratch's buffer
@@ -121,6 +124,8 @@ BOOST_AUTO_TEST_CASE(rebuild_reuses_the_pair_storage_and_carries_the_history) {
     BOOST_TEST(w.cg.force.data() == force);
     BOOST_TEST(same_bits(w.cg.ds, ds));
     BOOST_TEST(same_bits(w.cw.ds, wds));
+    BOOST_TEST(same_bits(w.cg.theta, th));
+    BOOST_TEST(same_bits(w.cw.theta, wth));
   }
 }
 
@@ -143,8 +148,8 @@ BOOST_AUTO_TEST_CASE(same_input_same_bits_on_one_and_two_threads) {
   check_same_state(a, b);
 }
 
-// A step nobody observes runs, for a model without rolling resistance, stages 4, 6 and 7 in
-// one pass along the grains (Stepper::finish_step). Steps observed one by one and steps
+// A step nobody observes runs stages 4, 5 and 6 in one pass along the grains
+// (Stepper::finish_step). Steps observed one by one and steps
 // observed one in seven give the same bits, on one and on two threads, for the plain and the
 // thesis model; what the observer sees on the steps it is called is the same too.
 BOOST_AUTO_TEST_CASE(unobserved_steps_give_the_bits_of_observed_ones) {
@@ -171,38 +176,6 @@ BOOST_AUTO_TEST_CASE(unobserved_steps_give_the_bits_of_observed_ones) {
       BOOST_TEST(same_bits(seen_a, seen_b));
       check_same_state(a, b);
     }
-  }
-  omp_set_num_threads(saved);
-}
-
-// Stages 4 and 5 as one sweep along the grains (Stepper::gather_and_roll) and one after the
-// other: the same torque, force and rolling-torque bits, on one and on two threads (the
-// sweep's ranges and phases move with the thread count).
-BOOST_AUTO_TEST_CASE(rolling_sweep_gives_the_bits_of_the_stages_in_turn) {
-  const Scene s = pile_scene(4000, 1.0);
-  World w = run_steps(s, NeighbourKind::cell_grid, 800);
-  const int saved = omp_get_max_threads();
-  for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    with_model(w, [&](auto model) {
-      using S = Stepper<decltype(model)>;
-      if constexpr (decltype(model)::Rolling::active) {
-        World a = w, b = w;
-        S::forces(a, true);
-        S::forces(b, false);
-        BOOST_REQUIRE(S::sweeps(a));  // the pile is sorted enough for the sweep to run
-        BOOST_TEST(a.cg.troll.size() == a.pairs.size());
-        std::size_t turning = 0;
-        for (double m : a.cg.troll) turning += m != 0.0;
-        BOOST_TEST(turning > 100u);  // rolling torques are exercised
-        BOOST_TEST(same_bits(a.g.torque, b.g.torque));
-        BOOST_TEST(same_bits(a.g.fx, b.g.fx));
-        BOOST_TEST(same_bits(a.g.fy, b.g.fy));
-        BOOST_TEST(same_bits(a.cg.troll, b.cg.troll));
-      } else {
-        BOOST_FAIL("pile_scene uses the thesis model, with rolling resistance");
-      }
-    });
   }
   omp_set_num_threads(saved);
 }
