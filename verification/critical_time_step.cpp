@@ -1,12 +1,12 @@
 // critical_time_step: the stability limit of the leapfrog in a dense packing, which is
-// stiffer than any single contact (references.md, "Time step").
+// stiffer than any single contact.
 //
 // Set-up: a hexagonal lattice of equal disks pre-compressed by an overlap of 1e-3 r at every
 // contact, held by a frame of fixed lattice disks (the outer ring, no translation and no
 // spin), so that every mobile disk has its six neighbours (Z = 6) and the start is an exact
 // equilibrium. ks = kn, rotation free, no damping, friction so high that no contact slides.
 //
-// Reference (derived here, as references.md states it): with u_s = (u_i - u_j).s + r th_i +
+// Reference (derived here): with u_s = (u_i - u_j).s + r th_i +
 // r th_j, the mode where every disk turns by the same angle th and none moves stretches
 // every tangential spring by 2 r th; the torque on a disk is -Z kt r (2 r th), and with
 // I = m r^2/2, th'' = -(4 Z kt / m) th. For Z = 6 this is w^2 = 24 kt/m, the top of the
@@ -227,7 +227,7 @@ Trial run_packing(double dt, long long n_steps, double ke_limit, Spectrum* spect
   return tr;
 }
 
-// The message a person reads must name the step and a grain (brief, point 7).
+// The message a person reads must name the step and a grain (docs/running.md).
 bool names_step_and_grain(const Trial& t) {
   return t.caught && t.grain >= 0 && t.message.find(fmt::format("step {}", t.step)) != std::string::npos &&
          t.message.find(fmt::format("grain {}", t.grain)) != std::string::npos;
@@ -245,7 +245,7 @@ Result stable_row(const std::string& q, double dt, const Trial& t) {
   // A stable linear scheme keeps a positive quadratic form constant (leapfrog) or lets it
   // decrease (the tangential increment of eq. 3.7 damps); the kinetic energy can exceed its
   // initial value only by the ratio of that form to the kinetic one, O(1) below the limit,
-  // while an unstable mode multiplies it by >= 1.9 per step. Bounded: below 10 x (brief).
+  // while an unstable mode multiplies it by >= 1.9 per step. Bounded: below 10 x.
   Result r = Result::compare(q, dt, t.ke_ratio_max, 1.0, 9.0, t.wall_s,
                              "max KE / KE(0) over 20000 steps; pass: < 10 and no instability error", true);
   r.pass = r.pass && !t.caught;
@@ -281,7 +281,7 @@ std::vector<Result> run_case(const Options& opt) {
   out.push_back(Result::compare("dt_crit_central_difference_network", dt_net, dt_net, dt_central_difference(), 0.01,
                                 below.wall_s, fmt::format("2/sqrt(lambda_max(M^-1 K)) by power iteration ({} it.); "
                                                           "ref 0.408 sqrt(m/kn)", sp.iterations)));
-  // The limiting mode is the co-rotating one (references.md): its stiffness is tangential
+  // The limiting mode is the co-rotating one (derived at the top of this file): its stiffness is tangential
   // but for the translation coupled in by the spin varying over the clamped frame (measured
   // 1 - f ~ 1e-5). Tolerance 1e-3: the bisection row below uses f through sqrt(1 + f), and
   // 1e-3 in f moves that prediction by 2.5e-4, within its own tolerance.
@@ -323,7 +323,7 @@ Case case_critical_time_step() {
          "Hexagonal packing of equal disks (ks = kn, free rotation, no slip, no damping) held by a frame of fixed "
          "disks: network spectrum by power iteration against 0.408 sqrt(m/kn); the engine's limit by bisection; "
          "bounded at 0.95 x the limit, caught by the instability detection at 1.05 x.",
-         "references.md (Time step); limiting mode w^2 = 4 Z kt/m derived in the case; tangential spring of "
+         "central-difference stability; limiting mode w^2 = 4 Z kt/m derived in the case; tangential spring of "
          "thesis eq. 3.7 with V_k of eq. 2.20",
          run_case};
   c.sweep_factors = {0.9, 0.95, 1.0, 1.05, 1.1};

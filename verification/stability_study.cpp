@@ -1,5 +1,5 @@
-// Stability study (issue 3): stiff and extreme cases, every row a real run of the engine.
-// References (references.md): clipped restitution, Schwager and Poeschel, Granular Matter 9
+// Stability study: stiff and extreme cases, every row a real run of the engine.
+// References: clipped restitution, Schwager and Poeschel, Granular Matter 9
 // (2007) 465, eq. 21; undamped maximum overlap v0 sqrt(m*/kn); equilibrium overlap mg/kn;
 // central difference on one oscillator stable for dt < (2/w)(sqrt(1 + zeta^2) - zeta).
 // The engine's own stability guard is the overlap / finiteness check of world/step.hpp,
@@ -418,7 +418,7 @@ StabilitySection stability_step_above_critical() {
     row.measured = "run outcome";
     row.value_text = o.run.caught ? caught_text(o.run)
                                   : fmt::format("ran {} steps, {} contacts", o.run.steps, o.contacts);
-    // a packing is stiffer than one contact (references.md; critical_time_step.cpp): a disk
+    // a packing is stiffer than one contact (critical_time_step.cpp): a disk
     // pressed from two sides has w = sqrt(4 kn/m) and more, so even 0.95 dt_crit diverges
     row.reference_text = factor > 1 ? "stopped with InstabilityError"
                                     : "diverges (a packing is stiffer than one contact): caught";

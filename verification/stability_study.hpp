@@ -1,4 +1,4 @@
-// Stability study (issue 3): stiff and extreme cases, each a real run, written to
+// Stability study: stiff and extreme cases, each a real run, written to
 // reports/verification/stability.md by `dem2d verify --stability`. Unlike the cases of
 // case.hpp (one analytic quantity per row with a tolerance), a row here may also be an
 // outcome: a run that must be caught by the instability detection (InstabilityError, with

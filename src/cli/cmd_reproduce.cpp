@@ -1,7 +1,7 @@
 // dem2d reproduce STUDY [--size smoke|full] [--jobs N] [--out DIR] [--reuse-sample]
 // Runs one of the thesis's studies end to end and writes its report (figures, data,
 // summary.json, report.md) to reports/<study>/ of the source tree, or to --out.
-// Studies: biaxial (thesis 3.7, issue 6). Later studies add their name here.
+// Studies: biaxial (thesis 3.7). Later studies add their name here.
 #include "cli/commands.hpp"
 #include "core/types.hpp"
 #include "validation/biaxial/biaxial_study.hpp"

@@ -1,6 +1,6 @@
 // Normal law: linear spring + dashpot (thesis eq. 2.5, 3.3), with the attractive part clipped
 // to zero as the thesis recommends after eq. 2.5. Clip = false keeps the textbook formula so
-// both restitution references can be verified (references.md, Schwager and Poeschel 2007).
+// both restitution references can be verified (Schwager and Poeschel 2007, Granular Matter 9).
 #pragma once
 #include "core/simd.hpp"
 

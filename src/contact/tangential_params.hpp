@@ -19,7 +19,7 @@ struct TangentialForceT {
 };
 using TangentialForce = TangentialForceT<double>;
 
-// History of the laws that keep none: occupies no storage (brief, point 3).
+// History of the laws that keep none: occupies no storage, so an absent law costs nothing.
 struct NoHistory {};
 
 // History of the spring laws: the elongation D_s of the tangential spring (eq. 2.9, 3.7).

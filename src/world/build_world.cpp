@@ -165,7 +165,7 @@ World build_world(const Scene& s, BuildReport* report) {
     w.walls.push_back(wl);
   }
 
-  // neighbour strategy: a scene of a few grains needs no grid (brief, point 3)
+  // neighbour strategy: a scene of a few grains needs no grid (what a scene does not use costs nothing)
   double rmin = std::numeric_limits<double>::infinity();
   for (double r : w.g.r) rmin = std::min(rmin, r);
   w.skin = s.skin > 0 ? s.skin : (n ? 0.1 * rmin : 0.0);

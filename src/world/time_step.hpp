@@ -1,4 +1,5 @@
-// Time step choice and the single-contact critical step (references.md, "Time step").
+// Time step choice and the single-contact critical step (central difference: dt < 2/w, with
+// damping ratio zeta dt < (2/w)(sqrt(1 + zeta^2) - zeta).
 #pragma once
 #include "world/world.hpp"
 #include <string>
@@ -14,7 +15,7 @@ struct TimeStepInfo {
 // Central difference on one oscillator of frequency w and damping ratio zeta is stable for
 // dt < (2/w)(sqrt(1 + zeta^2) - zeta). The scene's oscillators: normal disk-disk (m* = m/2
 // for the lightest grain with itself), normal disk-wall (m* = m), tangential disk-disk
-// sqrt(6 kt/m) and disk-wall sqrt(3 kt/m) with free rotation (references.md).
+// sqrt(6 kt/m) and disk-wall sqrt(3 kt/m) with free rotation (verification/critical_time_step.cpp).
 double critical_step_oscillator(double w, double zeta);
 TimeStepInfo choose_time_step(const World& w, const TimeStepSpec& spec);
 

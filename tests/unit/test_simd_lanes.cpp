@@ -1,6 +1,6 @@
 // The pair loop puts simd_width contacts in the lanes of one vdouble (core/simd.hpp). A lane
 // must give exactly the bits of the same contact computed alone, or the results would depend
-// on which pairs share a block, and so on the pair count and the thread count (brief, point 4).
+// on which pairs share a block, and so on the pair count and the thread count (docs/architecture.md, determinism).
 // Random contacts near touching (small overlaps, many of them slipping, some apart) through
 // every tangential law and both rolling laws, compared with memcmp.
 #include "world/step.hpp"
