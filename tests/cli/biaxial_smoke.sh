@@ -4,8 +4,8 @@
 # dense sand that the program itself asserts: for every confinement a peak of q at least 10 %
 # above the residual mean, contraction (volumetric strain below -1e-4, dilation positive)
 # then net dilation at the end; the peak envelope with phi_peak in [20, 40] deg and |c| at
-# most 5 kPa (10 % of the lowest confining stress). The program must exit non-zero exactly
-# when one of these fails. Args: dem2d executable, source dir.
+# most 5 kPa (10 % of the lowest confining stress); the rolling resistance acting. The program
+# must exit non-zero exactly when one of these fails. Args: dem2d executable, source dir.
 set -u
 exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -39,6 +39,12 @@ for s3 in (50, 100, 150):
     need(m[f"inertial_number_{t}"] < 1e-3, f"{t}: quasi-static, I = {m[f'inertial_number_{t}']:.2g}")
 need(20 <= m["phi_peak"] <= 40, f"phi_peak = {m['phi_peak']:.2f} deg in [20, 40]")
 need(abs(m["c_peak"]) <= 5.0, f"|c| = {abs(m['c_peak']):.2f} kPa <= 5 kPa")
+# the rolling resistance acts (thesis eq. 4.5-4.6): the median loaded contact carries at least
+# 0.3 lambda Fn at the peak, and psi = 0 lowers the mobilised friction by more than 1 deg
+mob = m["rolling_mob_median_peak_s3_100kPa"]
+need(mob >= 0.3, f"100 kPa peak: median |M| / (lambda Fn) = {mob:.2f} >= 0.3")
+d0 = m["psi_0_phi_mob_peak_diff"]
+need(d0 <= -1.0, f"100 kPa: psi = 0 changes phi_mob at peak by {d0:+.2f} deg (need <= -1)")
 ok = not fails
 need((rc == 0) == ok, f"exit status {rc} agrees with the assertions ({'pass' if ok else 'fail'})")
 need(s["pass"] == ok, "summary's pass flag agrees")

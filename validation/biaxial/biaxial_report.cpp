@@ -30,9 +30,12 @@ std::string test_id(const TestSummary& s) { return s.role == "main" ? s.name : s
 std::string role_label(const std::string& role) {
   if (role == "main") return "study";
   if (role == "rate_check") return "rate check";
-  if (role == "eps_ref") return "time-step check, reference";
+  if (role == "small_ref") return "smoke-sample reference";
   if (role == "eps_check") return "time-step check";
-  if (role == "sens_no_rolling") return "sensitivity: psi = 0";
+  if (role == "psi_0") return "R0: psi = 0, no rolling resistance";
+  if (role == "psi_1") return "psi = 1";
+  if (role == "lever_own") return "R1b: each grain's own radius as the lever";
+  if (role == "rough_platens") return "rough platens";
   if (role == "sens_no_stick_slip") return "sensitivity: mu_k = mu_s";
   return role;
 }
@@ -364,7 +367,7 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
       "m_min = {:.4g} kg/m. This is the \"50 steps per period\" reading of the thesis (2 pi sqrt(m_min / (2 kn)) "
       "/ dt = {:.0f} steps per period of the stiffest normal oscillator), not the \"eps close to 1/50\" reading "
       "(2 pi times smaller); it is {:.1f} times below the single-contact critical step {:.4g} s. "
-      "A halved eps is run on the smoke sample (below).\n\n",
+      "A halved eps is run on the 100 kPa test (below).\n\n",
       t0.spec.eps, t0.dt, m_min, 2 * pi * std::sqrt(m_min / (2 * gc.normal.kn)) / t0.dt, t0.dt_critical / t0.dt,
       t0.dt_critical);
   fmt::format_to(
@@ -468,7 +471,7 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
   check_rows("rate_check", "half the strain rate");
   fmt::format_to(o, "\n![rate check, q](check_rate_q.png)\n![rate check, volumetric](check_rate_ev.png)\n\n");
   if (eps_t)
-    fmt::format_to(o, "Time step: the smoke sample ({} grains) at sigma_3 = {:.0f} kPa with eps = {} and eps = {}.\n\n",
+    fmt::format_to(o, "Time step: the study's sample ({} grains) at sigma_3 = {:.0f} kPa with eps = {} and eps = {}.\n\n",
                    eps_t->grains, eps_t->spec.sigma3 / 1e3, t0.spec.eps, eps_t->spec.eps);
   check_rows("eps_check", "half the time step");
   fmt::format_to(o, "\n![time-step check, q](check_eps_q.png)\n![time-step check, volumetric](check_eps_ev.png)\n\n");
@@ -483,31 +486,70 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
   for (const auto& c : R.checks)
     if (c.asserted) fmt::format_to(o, "- {} **{}**: {}\n", c.pass ? "pass" : "FAIL", c.name, c.detail);
   fmt::format_to(o, "\n");
-  // sensitivity runs
+  // the readings the thesis leaves open, and the sensitivities
   {
     const TestSummary* ref = nullptr;
     std::vector<const TestSummary*> sens;
     for (const auto& s : R.summaries) {
-      if (s.role == "sens_no_rolling" || s.role == "sens_no_stick_slip") sens.push_back(&s);
-      if ((s.role == "eps_ref" || (s.role == "main" && R.options.size == "smoke")) && s.name == "s3_100kPa") ref = &s;
+      if (s.role == "psi_0" || s.role == "psi_1" || s.role == "lever_own" || s.role == "rough_platens" ||
+          s.role == "sens_no_stick_slip")
+        sens.push_back(&s);
+      if (s.role == "main" && s.name == "s3_100kPa") ref = &s;
     }
+    const TestSummary* small_ref = ref;
+    for (const auto& s : R.summaries)
+      if (s.role == "small_ref") small_ref = &s;
     if (ref && !sens.empty()) {
       fmt::format_to(o,
-                     "Sensitivity of the strength to the model (smoke sample, sigma_3 = 100 kPa; one run each, so "
-                     "differences of a degree or so are scatter):\n\n| model | phi_mob at peak [deg] | phi_mob "
-                     "residual [deg] | q_peak [kPa] | eps_v end [%] |\n|---|---|---|---|---|\n");
-      fmt::format_to(o, "| as the study (stick-slip, psi = {}) | {:.2f} | {:.2f} | {:.1f} | {:+.2f} |\n",
-                     gc.rolling.psi, ref->phi_mob_peak, ref->phi_mob_res, ref->q_peak / 1e3, 100 * ref->eps_v_end);
-      for (const auto* s : sens)
-        fmt::format_to(o, "| {} | {:.2f} | {:.2f} | {:.1f} | {:+.2f} |\n",
-                       s->role == "sens_no_rolling" ? "no rolling resistance (psi = 0)"
-                                                    : "mu_k = mu_s (no stick-slip tooth)",
-                       s->phi_mob_peak, s->phi_mob_res, s->q_peak / 1e3, 100 * s->eps_v_end);
-      fmt::format_to(o, "\n");
-      for (const auto& c : R.checks)
-        if (!c.asserted) fmt::format_to(o, "- {} **{}** (reported, not asserted): {}\n", c.pass ? "pass" : "FAIL", c.name, c.detail);
+                     "### Readings the thesis leaves open (sigma_3 = 100 kPa)\n\n"
+                     "One run each on the study's sample ({} grains; the mu_k = mu_s row on the smoke sample at the "
+                     "full size, against its own reference). R1 is the headline model; R0 reads chapter 3 "
+                     "literally (no rolling resistance); R1b takes each grain's own radius as the lever of eq. 4.6 "
+                     "(the thesis writes r_i) instead of the harmonic mean of the pair.\n\n"
+                     "| reading | phi_mob at peak [deg] | phi_mob residual [deg] | q_peak [kPa] | change of q_peak | "
+                     "contacts at lambda Fn at peak | eps_v end [%] |\n|---|---|---|---|---|---|---|\n",
+                     R.sample.grains.size());
+      fmt::format_to(o, "| R1: psi = {}, harmonic lever, smooth platens | {:.2f} | {:.2f} | {:.1f} | - | {:.1f} % | {:+.2f} |\n",
+                     gc.rolling.psi, ref->phi_mob_peak, ref->phi_mob_res, ref->q_peak / 1e3, 100 * ref->roll_cap_peak,
+                     100 * ref->eps_v_end);
+      for (const auto* s : sens) {
+        const TestSummary* base = s->role == "sens_no_stick_slip" ? small_ref : ref;
+        fmt::format_to(o, "| {} | {:.2f} | {:.2f} | {:.1f} | {:+.1f} % | {:.1f} % | {:+.2f} |\n",
+                       s->role == "sens_no_stick_slip" ? std::string("mu_k = mu_s (no stick-slip tooth)")
+                                                       : role_label(s->role),
+                       s->phi_mob_peak, s->phi_mob_res, s->q_peak / 1e3, 100 * (s->q_peak / base->q_peak - 1.0),
+                       100 * s->roll_cap_peak, 100 * s->eps_v_end);
+      }
       fmt::format_to(o, "\n");
     }
+  }
+  // contact mobilisation
+  {
+    fmt::format_to(o,
+                   "### Contact mobilisation\n\nOver the loaded grain-grain contacts: the rolling torque against its "
+                   "cap, |M| / (lambda Fn) (eq. 4.5-4.6; 1 = rolling), and the friction against its cap, "
+                   "|Ft| / (mu_s Fn); at the peak row and as the mean of the rows of the residual window.\n\n"
+                   "| sigma_3 [kPa] | at lambda Fn, peak | median \\|M\\|/(lambda Fn), peak | at lambda Fn, residual | "
+                   "median, residual | median \\|Ft\\|/(mu_s Fn), peak | same, residual |\n|---|---|---|---|---|---|---|\n");
+    for (const auto* s : mains)
+      fmt::format_to(o, "| {:.0f} | {:.1f} % | {:.3f} | {:.1f} % | {:.3f} | {:.3f} | {:.3f} |\n", s->sigma3_target / 1e3,
+                     100 * s->roll_cap_peak, s->roll_mob_peak, 100 * s->roll_cap_res, s->roll_mob_res, s->fric_mob_peak,
+                     s->fric_mob_res);
+    fmt::format_to(o, "\n![rolling mobilisation](rolling_mobilisation.png)\n\n");
+  }
+  // phi_c at fixed strains, stresses on the initial dimensions
+  {
+    fmt::format_to(o, "### phi_c read at fixed axial strains, and the peak on the initial dimensions\n\n"
+                      "| reading | phi [deg] | thesis [deg] |\n|---|---|---|\n");
+    for (std::size_t k = 0; k < R.phi_c_strains.size(); ++k)
+      fmt::format_to(o, "| phi_c at eps_a = {:.0f} % (circles of the mean stresses over +-1 %) | {:.2f} | {:.0f} |\n",
+                     100 * R.phi_c_strains[k], R.phi_c_at_strain[k], thesis::phi_c);
+    fmt::format_to(o, "| phi_c, residual window (last {:.0f} %) | {:.2f} | {:.0f} |\n", 100 * R.residual_window,
+                   R.residual.phi_deg, thesis::phi_c);
+    fmt::format_to(o, "| phi_peak, stresses on the current dimensions (headline) | {:.2f} | {:.2f} |\n", R.peak.phi_deg,
+                   thesis::phi_peak);
+    fmt::format_to(o, "| phi_peak, forces over the initial width and height (c = {:.2f} kPa) | {:.2f} | {:.2f} |\n\n",
+                   R.peak_initial.c / 1e3, R.peak_initial.phi_deg, thesis::phi_peak);
   }
 
   // ---- discussion
@@ -539,7 +581,6 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
                  ep.first, ep.second, vmin.second, vmin.first, vend.first, vend.second);
 
   const double rate_dq = mval(R, "rate_check_q_peak_rel_diff"), eps_dq = mval(R, "eps_check_q_peak_rel_diff");
-  const double sens_roll = mval(R, "sens_no_rolling_phi_mob_peak_diff");
   const double sens_ss = mval(R, "sens_no_stick_slip_phi_mob_peak_diff");
   fmt::format_to(o,
                  "**Peak strength.** Our peak envelope gives phi_peak = {:.2f} deg against the thesis's {:.2f} deg "
@@ -565,12 +606,14 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
         dphi < 0 ? "weaker" : "stronger", std::abs(dphi), R.peak.phi_se_deg, rate_dq, eps_dq);
     fmt::format_to(
         o,
-        "- *Rolling resistance* (eq. 4.5-4.6, psi = {}). Its lever lambda = psi sqrt(r^2 - (r - delta/2)^2) "
-        "grows with the overlap only: at the peak of the {} test the mean overlap is {:.3g} r and the mean "
-        "lever {:.3g} r. Switching it off changes the mobilised friction at peak by {:+.2f} deg on the smoke "
-        "sample (sensitivity table): with this lever it is a minor ingredient. A lever defined with another "
-        "radius, or a larger psi, would raise the strength; the thesis's text does not allow us to tell.\n",
-        gc.rolling.psi, mid ? mid->spec.name : "", overlap_peak, lever_peak, sens_roll);
+        "- *Rolling resistance* (eq. 4.5-4.6, psi = {}, as an elastic-plastic rolling spring). At the peak of "
+        "the {} test {:.1f} % of the loaded contacts roll at lambda Fn (median |M| / (lambda Fn) {:.2f}); the "
+        "mean overlap is {:.3g} r and the mean lever {:.3g} r. psi = 0 changes the mobilised friction at peak by "
+        "{:+.2f} deg, psi = 1 by {:+.2f} deg, each grain's own lever by {:+.2f} deg (table above). The lever "
+        "grows only as the square root of the overlap, so at these stresses it stays a small fraction of r.\n",
+        gc.rolling.psi, mid ? mid->spec.name : "", mids ? 100 * mids->roll_cap_peak : nan_v,
+        mids ? mids->roll_mob_peak : nan_v, overlap_peak, lever_peak, mval(R, "psi_0_phi_mob_peak_diff"),
+        mval(R, "psi_1_phi_mob_peak_diff"), mval(R, "lever_own_phi_mob_peak_diff"));
     fmt::format_to(
         o,
         "- *Stick-slip friction* (eq. 3.5-3.8). A sliding contact saws between mu_s Fn and (2 mu_k - mu_s) Fn "
@@ -580,7 +623,8 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
     fmt::format_to(
         o,
         "- *Boundaries.* Our platens and lateral walls are smooth (not described in the thesis). Rough platens "
-        "restrain the ends of a sample of slenderness 2 and raise its apparent peak; we did not run them.\n");
+        "(the grains' friction) change the mobilised friction at peak by {:+.2f} deg and q_peak by {:+.1f} %.\n",
+        mval(R, "rough_platens_phi_mob_peak_diff"), mval(R, "rough_platens_q_peak_rel_diff"));
     fmt::format_to(
         o,
         "- *Sample.* {} grains (the thesis: more than 4000) from a Voivret distribution with a = b = {} (the "
@@ -735,7 +779,28 @@ void write_report(const StudyResult& R) {
                      false, false, title);
   };
   pair_plot("rate_check", "main", "check_rate", "strain-rate check");
-  pair_plot("eps_check", "eps_ref", "check_eps", "time-step check");
+  pair_plot("eps_check", "main", "check_eps", "time-step check");
+  if (mid && !mid->peak.rolling_mob.empty()) {
+    // distribution of |M| / (lambda Fn) over the loaded contacts, at the peak and at the end
+    auto hist = [](const std::vector<double>& v, const std::string& label, const std::string& style) {
+      constexpr int bins = 20;
+      std::vector<double> c(bins, 0.0);
+      for (double m : v) c[std::min(bins - 1, int(std::min(m, 1.0) * bins))] += 1.0;
+      plot::Line l;
+      l.title = label;
+      l.style = style;
+      for (int k = 0; k < bins; ++k) {
+        l.x.push_back((k + 0.5) / bins);
+        l.y.push_back(100.0 * c[std::size_t(k)] / double(std::max<std::size_t>(1, v.size())));
+      }
+      return l;
+    };
+    std::vector<plot::Line> l = {
+        hist(mid->peak.rolling_mob, fmt::format("peak (eps_a = {:.1f} %)", 100 * mid->peak.eps_a), "linespoints lc rgb 0x1b9e77"),
+        hist(mid->end.rolling_mob, fmt::format("end (eps_a = {:.1f} %)", 100 * mid->end.eps_a), "linespoints lc rgb 0xd95f02")};
+    plot::plot_lines(l, "|M| / (lambda Fn)", "contacts [%] per bin of 0.05", dir + "/rolling_mobilisation.png", false,
+                     false, fmt::format("{}: rolling mobilisation of the loaded grain-grain contacts", mid->spec.name));
+  }
 
   if (mid) {
     auto ea = [](const Row& r) { return 100 * r.eps_a; };

@@ -185,6 +185,26 @@ TestSummary summarise(const TestResult& t, const std::string& role, double resid
     dev = std::max(dev, std::abs(r.sigma3 - t.spec.sigma3) / t.spec.sigma3);
   }
   s.inertial_number = in / double(rows.size());
+  s.roll_mob_peak = rows[ip].rolling_mob_median;
+  s.roll_cap_peak = rows[ip].rolling_at_cap;
+  s.fric_mob_peak = rows[ip].friction_mob_median;
+  {
+    double a = 0, b = 0, c = 0, m = 0;
+    for (const auto& r : rows)
+      if (r.eps_a >= s.window_from) { a += r.rolling_mob_median; b += r.rolling_at_cap; c += r.friction_mob_median; ++m; }
+    s.roll_mob_res = a / m; s.roll_cap_res = b / m; s.fric_mob_res = c / m;
+  }
+  {
+    // forces over the initial width and height: sigma1 W / W0 = sigma1 (1 + eps_l),
+    // sigma3 H / H0 = sigma3 (1 - eps_a)
+    std::size_t k0 = 0;
+    auto q0 = [&](const Row& r) { return r.sigma1 * (1 + r.eps_l) - r.sigma3 * (1 - r.eps_a); };
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (q0(rows[k]) > q0(rows[k0])) k0 = k;
+    s.sigma1_peak_initial = rows[k0].sigma1 * (1 + rows[k0].eps_l);
+    s.sigma3_peak_initial = rows[k0].sigma3 * (1 - rows[k0].eps_a);
+    s.phi_mob_peak_initial = measure::mobilised_friction_deg(s.sigma1_peak_initial, s.sigma3_peak_initial);
+  }
   s.lw_vs_wall_q = s.q_peak > 0 ? lw / double(rows.size()) / s.q_peak : nan_v;
   s.sigma3_max_dev = dev;
   return s;
@@ -270,7 +290,7 @@ sample::Prepared get_sample(const sample::Recipe& rc, const std::string& path, c
 }
 
 // ---------------------------------------------------------------------------------------
-// The smoke assertions (brief of issue 6): qualitative shape of a dense sand.
+// The smoke assertions: the qualitative shape of a dense sand, and a rolling law that acts.
 // ---------------------------------------------------------------------------------------
 
 // A distinct peak: q_peak at least 10 % above the residual mean, well beyond the scatter
@@ -280,9 +300,14 @@ constexpr double peak_margin = 1.10;
 // positions resolve strains far smaller; 1e-4 is about the elastic contraction the step
 // from the isotropic state would give); dilation: it ends above zero (net dilation).
 constexpr double contraction_min = -1e-4;
-// phi_peak between 20 and 40 degrees (brief), cohesion near zero: |c| below 10 % of the
+// phi_peak between 20 and 40 degrees, cohesion near zero: |c| below 10 % of the
 // lowest confining stress.
 constexpr double phi_lo = 20.0, phi_hi = 40.0, c_rel_max = 0.10;
+// A rolling law that acts loads the contacts' rolling springs as friction loads the tangential
+// ones: at the peak the median contact carries a good part of its cap lambda Fn (about 0.7
+// on the smoke sample). A torque that only damps the spin, as a cap scaling like I w / dt
+// does, leaves the median at a few percent; no rolling law leaves none.
+constexpr double rolling_mob_median_min = 0.3;
 
 std::vector<Check> evaluate_checks(const StudyResult& r) {
   std::vector<Check> cs;
@@ -296,22 +321,27 @@ std::vector<Check> evaluate_checks(const StudyResult& r) {
                   fmt::format("eps_v min {:+.4f} at eps_a {:.4f}, end {:+.4f} (need min < {}, end > 0)",
                               s.eps_v_min, s.eps_a_at_eps_v_min, s.eps_v_end, contraction_min)});
   }
-  // Reported, not asserted: a resistance to rolling can only hinder the grains, so removing
-  // it should not make the sample stronger (beyond the scatter of a smoke sample, 1 deg).
+  // The rolling resistance acts (thesis eq. 4.5-4.6): at the peak of the 100 kPa test a good
+  // part of the loaded contacts roll at their cap lambda Fn, and removing it (psi = 0) lowers
+  // the mobilised friction by more than the scatter of a sample (1 deg). Both fail when the
+  // rolling law is off or acts only as a weak damper.
   {
     const TestSummary *ref = nullptr, *nr = nullptr;
     for (const auto& s : r.summaries) {
-      if (s.role == "sens_no_rolling") nr = &s;
-      if ((s.role == "eps_ref" || (s.role == "main" && r.options.size == "smoke")) && s.name == "s3_100kPa") ref = &s;
+      if (s.role == "psi_0") nr = &s;
+      if (s.role == "main" && s.name == "s3_100kPa") ref = &s;
     }
-    if (ref && nr)
-      cs.push_back({"rolling_resistance_does_not_weaken",
-                    nr->phi_mob_peak <= ref->phi_mob_peak + 1.0 && nr->phi_mob_res <= ref->phi_mob_res + 1.0,
-                    fmt::format("smoke sample, 100 kPa: phi_mob peak/residual {:.2f}/{:.2f} deg with psi = {}, "
-                                "{:.2f}/{:.2f} deg with psi = 0 (need psi = 0 not above by more than 1 deg)",
-                                ref->phi_mob_peak, ref->phi_mob_res, table_3_3_contact().rolling.psi, nr->phi_mob_peak,
-                                nr->phi_mob_res),
-                    false});
+    if (ref && nr) {
+      cs.push_back({"rolling_torques_near_their_cap", ref->roll_mob_peak >= rolling_mob_median_min,
+                    fmt::format("100 kPa, at the peak: median |M| / (lambda Fn) {:.2f} over the loaded grain-grain "
+                                "contacts, {:.1f} % at the cap (need a median >= {})",
+                                ref->roll_mob_peak, 100 * ref->roll_cap_peak, rolling_mob_median_min)});
+      cs.push_back({"rolling_resistance_strengthens",
+                    ref->phi_mob_peak >= nr->phi_mob_peak + 1.0,
+                    fmt::format("100 kPa: phi_mob at the peak {:.2f} deg with psi = {}, {:.2f} deg with psi = 0 (need "
+                                "at least 1 deg more with rolling resistance)",
+                                ref->phi_mob_peak, table_3_3_contact().rolling.psi, nr->phi_mob_peak)});
+    }
   }
   cs.push_back({"phi_peak_in_range", r.peak.phi_deg >= phi_lo && r.peak.phi_deg <= phi_hi,
                 fmt::format("phi_peak = {:.2f} deg (need {} to {})", r.peak.phi_deg, phi_lo, phi_hi)});
@@ -358,9 +388,7 @@ std::vector<Metric> make_metrics(const StudyResult& r) {
   for (const char* role : {"rate_check", "eps_check"}) {
     for (const auto& c : r.summaries) {
       if (c.role != role) continue;
-      const std::string ref_role = std::string(role) == "rate_check" ? "main" : "eps_ref";
-      const TestSummary* ref = find(ref_role, c.name);
-      if (!ref && std::string(role) == "eps_check") ref = find("main", c.name);
+      const TestSummary* ref = find("main", c.name);
       if (!ref) continue;
       const std::string p = std::string(role) + "_";
       m.push_back({p + "q_peak_rel_diff", 100 * rel_diff(c.q_peak, ref->q_peak), nan_v, "%", c.name});
@@ -369,18 +397,39 @@ std::vector<Metric> make_metrics(const StudyResult& r) {
       m.push_back({p + "eps_v_end_diff", 100 * (c.eps_v_end - ref->eps_v_end), nan_v, "% (strain)", c.name});
     }
   }
-  for (const char* role : {"sens_no_rolling", "sens_no_stick_slip"})
+  for (const char* role : {"psi_0", "psi_1", "lever_own", "rough_platens", "sens_no_stick_slip"})
     for (const auto& c : r.summaries) {
       if (c.role != role) continue;
-      const TestSummary* ref = find("eps_ref", c.name);
+      const bool small = std::string(role) == "sens_no_stick_slip";
+      const TestSummary* ref = small ? find("small_ref", c.name) : nullptr;
       if (!ref) ref = find("main", c.name);
       if (!ref) continue;
       const std::string p = std::string(role) + "_";
-      m.push_back({p + "phi_mob_peak", c.phi_mob_peak, nan_v, "deg", c.name + ", smoke sample"});
-      m.push_back({p + "phi_mob_res", c.phi_mob_res, nan_v, "deg", c.name + ", smoke sample"});
-      m.push_back({p + "phi_mob_peak_diff", c.phi_mob_peak - ref->phi_mob_peak, nan_v, "deg", "against the full model"});
-      m.push_back({p + "phi_mob_res_diff", c.phi_mob_res - ref->phi_mob_res, nan_v, "deg", "against the full model"});
+      const std::string where = c.name + (small && r.options.size == "full" ? ", smoke sample" : "");
+      m.push_back({p + "phi_mob_peak", c.phi_mob_peak, nan_v, "deg", where});
+      m.push_back({p + "phi_mob_res", c.phi_mob_res, nan_v, "deg", where});
+      m.push_back({p + "q_peak_rel_diff", 100 * rel_diff(c.q_peak, ref->q_peak), nan_v, "%", "against R1"});
+      m.push_back({p + "phi_mob_peak_diff", c.phi_mob_peak - ref->phi_mob_peak, nan_v, "deg", "against R1"});
+      m.push_back({p + "phi_mob_res_diff", c.phi_mob_res - ref->phi_mob_res, nan_v, "deg", "against R1"});
+      m.push_back({p + "rolling_at_cap_peak", 100 * c.roll_cap_peak, nan_v, "%", "contacts at lambda Fn, peak"});
     }
+  for (const auto& s : r.summaries) {
+    if (s.role != "main") continue;
+    m.push_back({"rolling_at_cap_peak_" + s.name, 100 * s.roll_cap_peak, nan_v, "%",
+                 "loaded grain-grain contacts at |M| = lambda Fn, at the peak"});
+    m.push_back({"rolling_mob_median_peak_" + s.name, s.roll_mob_peak, nan_v, "-", "median |M| / (lambda Fn), peak"});
+    m.push_back({"rolling_at_cap_res_" + s.name, 100 * s.roll_cap_res, nan_v, "%", "same, residual window mean"});
+    m.push_back({"rolling_mob_median_res_" + s.name, s.roll_mob_res, nan_v, "-", "median |M| / (lambda Fn), residual"});
+    m.push_back({"friction_mob_median_peak_" + s.name, s.fric_mob_peak, nan_v, "-", "median |Ft| / (mu_s Fn), peak"});
+    m.push_back({"phi_mob_peak_initial_" + s.name, s.phi_mob_peak_initial, nan_v, "deg",
+                 "stresses on the initial width and height"});
+  }
+  m.push_back({"phi_peak_initial", r.peak_initial.phi_deg, thesis_phi_peak, "deg",
+               "peak envelope, stresses on the initial dimensions"});
+  m.push_back({"c_peak_initial", kpa(r.peak_initial.c), thesis_c, "kPa", "its cohesion"});
+  for (std::size_t k = 0; k < r.phi_c_strains.size(); ++k)
+    m.push_back({fmt::format("phi_c_at_{:.0f}pct", 100 * r.phi_c_strains[k]), r.phi_c_at_strain[k], thesis_phi_c, "deg",
+                 "envelope of the circles at this axial strain (mean over +-1 %)"});
   m.push_back({"grains", double(r.sample.grains.size()), thesis::min_grains, "-", "thesis: more than 4000"});
   m.push_back({"porosity_10kPa", r.sample.porosity, nan_v, "-", "after the isotropic compression"});
   m.push_back({"coordination_10kPa", r.sample.coordination, nan_v, "-", "Z = 2 Nc / N"});
@@ -449,26 +498,38 @@ int run_study(const StudyOptions& opt) {
     s.strain_rate *= rate_check_factor;
     jobs.push_back({&R.sample, s, "rate_check", 1.0 / rate_check_factor});
   }
-  // time-step check on the smoke sample (for the full size: its own smoke sample; the cost
-  // ratio of a smoke test to a full test is about the grain-count ratio)
-  const sample::Prepared* eps_sample = full ? &R.smoke_sample : &R.sample;
-  const double small = full ? double(R.smoke_sample.grains.size()) / double(R.sample.grains.size()) : 1.0;
-  if (full) jobs.push_back({eps_sample, base_spec(smoke_plan, thesis_sigma3[1]), "eps_ref", small});
+  // The readings the thesis leaves open and the checks, on the study's own sample at the
+  // middle confinement (R1 = the main 100 kPa test): the time step halved, psi = 0 (R0,
+  // chapter 3 read literally: no rolling resistance), psi = 1, each grain's own radius as
+  // the lever of eq. 4.6 (R1b), and rough platens (wall friction = grain friction).
   {
-    TestSpec s = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(plan, thesis_sigma3[1]);
     s.eps *= eps_check_factor;
-    jobs.push_back({eps_sample, s, "eps_check", small / eps_check_factor});
+    jobs.push_back({&R.sample, s, "eps_check", 1.0 / eps_check_factor});
   }
-  // Sensitivity on the smoke sample at the middle confinement: the same test without rolling
-  // resistance (psi = 0), and with mu_k = mu_s = 0.5 (the stick-slip law then is the
-  // visco-elastic, Coulomb-capped law): what each ingredient of the model adds to the strength.
+  for (double psi : {0.0, 1.0}) {
+    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    s.grain_contact.rolling.psi = psi;
+    jobs.push_back({&R.sample, s, psi == 0.0 ? "psi_0" : "psi_1", 1.0});
+  }
   {
-    TestSpec s = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
-    s.grain_contact.rolling.psi = 0.0;
-    jobs.push_back({eps_sample, s, "sens_no_rolling", small});
-    TestSpec u = base_spec(full ? smoke_plan : plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    s.lever = RollingLeverKind::own;
+    jobs.push_back({&R.sample, s, "lever_own", 1.0});
+    TestSpec u = base_spec(plan, thesis_sigma3[1]);
+    u.rough_platens = true;
+    jobs.push_back({&R.sample, u, "rough_platens", 1.0});
+  }
+  // mu_k = mu_s = 0.5 (the stick-slip law is then the visco-elastic, Coulomb-capped law): on
+  // the smoke sample at the full size (what the tooth of eq. 3.8 adds)
+  const sample::Prepared* small_sample = full ? &R.smoke_sample : &R.sample;
+  const double small = full ? double(R.smoke_sample.grains.size()) / double(R.sample.grains.size()) : 1.0;
+  {
+    const Plan& sp = full ? smoke_plan : plan;
+    if (full) jobs.push_back({small_sample, base_spec(sp, thesis_sigma3[1]), "small_ref", small});
+    TestSpec u = base_spec(sp, thesis_sigma3[1]);
     u.grain_contact.tangential.mu_k = u.grain_contact.tangential.mu_s;
-    jobs.push_back({eps_sample, u, "sens_no_stick_slip", small});
+    jobs.push_back({small_sample, u, "sens_no_stick_slip", small});
   }
   // Peak and end pictures come with every test; the end state of the middle test is the
   // Fig. 3.18 picture.
@@ -483,6 +544,27 @@ int run_study(const StudyOptions& opt) {
     }
   R.peak = fit_envelope(pk);
   R.residual = fit_envelope(rs);
+  {
+    std::vector<Circle> pi;
+    for (const auto& s : R.summaries)
+      if (s.role == "main") pi.push_back({s.sigma1_peak_initial, s.sigma3_peak_initial});
+    R.peak_initial = fit_envelope(pi);
+    // phi_c read at fixed axial strains: circles of the mean stresses over eps +- 1 %
+    for (double e : {0.10, 0.15, 0.20, 0.30}) {
+      std::vector<Circle> cs;
+      for (std::size_t k = 0; k < R.summaries.size(); ++k) {
+        if (R.summaries[k].role != "main") continue;
+        double s1 = 0, s3 = 0, n = 0;
+        for (const auto& row : R.tests[k].rows)
+          if (std::abs(row.eps_a - e) <= 0.01) { s1 += row.sigma1; s3 += row.sigma3; ++n; }
+        if (n > 0) cs.push_back({s1 / n, s3 / n});
+      }
+      if (cs.size() >= 2) {
+        R.phi_c_strains.push_back(e);
+        R.phi_c_at_strain.push_back(fit_envelope(cs).phi_deg);
+      }
+    }
+  }
   R.phi_peak_c0 = fit_phi_cohesionless_deg(pk);
   R.phi_res_c0 = fit_phi_cohesionless_deg(rs);
   R.checks = evaluate_checks(R);

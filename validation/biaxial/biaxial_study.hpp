@@ -1,4 +1,4 @@
-// The conventional biaxial compression study (issue 6; thesis 3.7, Figs. 3.16-3.20, Tables
+// The conventional biaxial compression study (thesis 3.7, Figs. 3.16-3.20, Tables
 // 3.4-3.5, and phi_c of Table 5.3): one sample prepared by isotropic compression, three
 // tests at sigma_3 = 50, 100 and 150 kPa, a second strain rate at 100 kPa, a halved time
 // step on the smoke sample, Mohr-Coulomb envelopes at peak and at the residual state, and
@@ -48,6 +48,11 @@ struct TestSummary {
   double inertial_number = 0;    // mean over the test
   double sigma3_max_dev = 0;     // largest |sigma3 - target| / target over the rows
   double lw_vs_wall_q = 0;       // mean |(lw_s1 - lw_s2) - q| / q_peak over the test
+  // contact mobilisation (Row): at the peak row, and the mean over the residual window
+  double roll_mob_peak = 0, roll_cap_peak = 0, fric_mob_peak = 0;
+  double roll_mob_res = 0, roll_cap_res = 0, fric_mob_res = 0;
+  // stresses on the initial dimensions: sigma1 W / W0, sigma3 H / H0 at the peak of that q
+  double sigma1_peak_initial = 0, sigma3_peak_initial = 0, phi_mob_peak_initial = 0;
 };
 
 // Numbers for one row of the comparison table / summary.json ("thesis" NaN: not given).
@@ -79,6 +84,9 @@ struct StudyResult {
   std::vector<TestResult> tests;         // main tests (ascending sigma_3), then the checks
   std::vector<TestSummary> summaries;    // aligned with tests
   Envelope peak, residual;
+  Envelope peak_initial;                 // peak envelope with the stresses on the initial dimensions
+  // residual envelope read at fixed axial strains (mean over +-1 % around each)
+  std::vector<double> phi_c_at_strain, phi_c_strains;
   double phi_peak_c0 = 0, phi_res_c0 = 0;  // the same with c = 0 imposed
   std::vector<Metric> metrics;
   std::vector<Check> checks;             // the smoke assertions (evaluated for both sizes)

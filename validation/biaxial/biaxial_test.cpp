@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -21,7 +22,7 @@ ContactParams table_3_3_contact() {
   ContactParams c;
   c.normal = {1.2e7, 41.38};               // Table 3.3: kn [N/m/m], nu_n [kg/s/m]
   c.tangential = {9.6e6, 33.10, 0.5, 0.4};  // Table 3.3: ks, nu_s, mu_s, mu_k
-  c.rolling = {0.0, 0.5};                   // thesis eq. 4.6: psi = 0.5
+  c.rolling = {0.0, 0.5, 1.0};              // thesis eq. 4.6: psi = 0.5; k_r = ks r_eff^2
   return c;
 }
 
@@ -36,14 +37,16 @@ const std::vector<std::string>& row_columns() {
   static const std::vector<std::string> c = {
       "t", "eps_a", "eps_v", "eps_l", "sigma1", "sigma3", "q", "p", "lw_s1", "lw_s2", "lw_angle",
       "porosity", "coordination", "sliding_fraction", "inertial_number", "kinetic_energy",
-      "rotational_energy", "overlap_ratio", "rolling_lever"};
+      "rotational_energy", "overlap_ratio", "rolling_lever", "rolling_mob_median", "rolling_at_cap",
+      "friction_mob_median"};
   return c;
 }
 
 std::vector<double> row_values(const Row& r) {
   return {r.t, r.eps_a, r.eps_v, r.eps_l, r.sigma1, r.sigma3, r.q, r.p, r.lw_s1, r.lw_s2,
           r.lw_angle, r.porosity, r.coordination, r.sliding_fraction, r.inertial_number,
-          r.kinetic_energy, r.rotational_energy, r.overlap_ratio, r.rolling_lever};
+          r.kinetic_energy, r.rotational_energy, r.overlap_ratio, r.rolling_lever, r.rolling_mob_median,
+          r.rolling_at_cap, r.friction_mob_median};
 }
 
 namespace {
@@ -74,7 +77,30 @@ double wall_stress(const Wall& w, const std::vector<Wall>& all) {
 
 // A servo wall at sigma_3 (the alpha is set once dt is known, below).
 WallSpec servo_wall(int k, const Vec2& a, const Vec2& b, const TestSpec& s, double cap) {
-  return sample::box_servo_wall(k, a, b, s.wall_contact, s.sigma3, cap);
+  ContactParams c = s.wall_contact;
+  if (s.rough_platens && (k == wall_bottom || k == wall_top)) c.tangential = s.grain_contact.tangential;
+  return sample::box_servo_wall(k, a, b, c, s.sigma3, cap);
+}
+
+// |M_i| / (lambda Fn) of every loaded grain-grain contact (lambda of eq. 4.6 with the lever
+// the model uses: the harmonic mean radius, or grain i's own).
+std::vector<double> rolling_mobilisation(const World& w, const std::vector<ContactRecord>& cs, double psi) {
+  std::vector<double> out;
+  for (const auto& c : cs) {
+    if (c.is_wall() || c.fn <= 0) continue;
+    const double ri = w.g.r[std::size_t(c.i)], rj = w.g.r[std::size_t(c.j)];
+    const double r = w.rolling_lever == RollingLeverKind::own ? ri : 2.0 * ri * rj / (ri + rj);
+    const double cap = shifted_normal_lever(psi, r, c.delta) * c.fn;
+    if (cap > 0) out.push_back(std::fabs(c.torque) / cap);
+  }
+  return out;
+}
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(m), v.end());
+  return v[m];
 }
 
 
@@ -86,6 +112,7 @@ Snapshot take_snapshot(const World& w, double eps_a, double q) {
   s.y = w.g.y;
   s.r = w.g.r;
   s.rot_accum = w.g.rot_accum;
+  if (w.has_rolling()) s.rolling_mob = rolling_mobilisation(w, w.contact_records(false), w.pair_params[0].rolling.psi);
   const BoxGeom b = box_of(w.walls);
   s.xmin = b.xl; s.xmax = b.xr; s.ymin = b.yb; s.ymax = b.yt;
   return s;
@@ -122,7 +149,8 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   // --- scene: the prepared grains, Table 3.3 friction, four servo walls at sigma_3
   // Table 3.3 with g = 0, stick-slip and shifted-normal rolling resistance
   Scene s = single_group_scene({"(biaxial " + spec.name + ")", "biaxial compression " + spec.name, "sand", rc.density,
-                                spec.grain_contact, TangentialLawKind::stick_slip, RollingLawKind::shifted_normal},
+                                spec.grain_contact, TangentialLawKind::stick_slip, RollingLawKind::shifted_normal,
+                                spec.lever},
                                smp.grains);
   const BoxGeom b0 = box_of(smp.walls);
   // Lateral walls reach 3 dmax past the platens (which only move inwards); the platens reach
@@ -277,6 +305,17 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
             ov += c.delta / rh;
             lev += shifted_normal_lever(spec.grain_contact.rolling.psi, rh, c.delta) / rh;
           }
+        {
+          const std::vector<double> mob = rolling_mobilisation(ww, cs, spec.grain_contact.rolling.psi);
+          std::size_t at = 0;
+          for (double m : mob) at += m >= 0.999;
+          r.rolling_mob_median = median_of(mob);
+          r.rolling_at_cap = mob.empty() ? 0.0 : double(at) / double(mob.size());
+          std::vector<double> fr;
+          for (const auto& c : cs)
+            if (!c.is_wall() && c.fn > 0) fr.push_back(std::fabs(c.ft) / (spec.grain_contact.tangential.mu_s * c.fn));
+          r.friction_mob_median = median_of(fr);
+        }
         r.overlap_ratio = nc ? ov / double(nc) : 0.0;
         r.rolling_lever = nc ? lev / double(nc) : 0.0;
         r.coordination = 2.0 * double(nc) / double(ww.n_grains());

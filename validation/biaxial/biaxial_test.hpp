@@ -30,6 +30,11 @@ struct TestSpec {
   double record_every = 2.5e-4;  // axial strain between two recorded rows
   ContactParams grain_contact = table_3_3_contact();
   ContactParams wall_contact = smooth_wall_contact();
+  // The lever radius of eq. 4.6 for two grains (contact/rolling_shifted_normal.hpp).
+  RollingLeverKind lever = RollingLeverKind::harmonic;
+  // Rough platens: the top and bottom walls get the grains' friction (mu_s, mu_k, ks, nu_s);
+  // the lateral walls stay smooth. A sensitivity row; the headline uses smooth platens.
+  bool rough_platens = false;
   // Consolidation to sigma_3 (friction on): every wall within stress_tolerance of sigma_3 and
   // the unbalanced force ratio below unbalanced_tolerance, within max_consolidation_time.
   double stress_tolerance = 0.01, unbalanced_tolerance = 1e-3;
@@ -61,6 +66,9 @@ struct Row {
   double rotational_energy; // the part of it in rotation, sum I omega^2 / 2 [J/m]
   double overlap_ratio;     // mean delta / r_h over grain-grain contacts (r_h harmonic mean radius)
   double rolling_lever;     // mean lambda / r_h of eq. 4.6 over those contacts
+  // Mobilisation of the loaded grain-grain contacts: rolling |M_i| / (lambda Fn) (eq. 4.5-4.6)
+  // and friction |Ft| / (mu_s Fn): medians, and the fraction of contacts at the rolling cap.
+  double rolling_mob_median, rolling_at_cap, friction_mob_median;
 };
 // Column names of Row, in order (HDF5 "columns" attribute, text headers).
 const std::vector<std::string>& row_columns();
@@ -70,6 +78,7 @@ std::vector<double> row_values(const Row& r);
 struct Snapshot {
   double eps_a = 0, q = 0;
   std::vector<double> x, y, r, rot_accum;
+  std::vector<double> rolling_mob;  // |M_i| / (lambda Fn) of every loaded grain-grain contact
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
 };
 
