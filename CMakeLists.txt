@@ -56,17 +56,41 @@ if(NOT DEM2D_GIT_COMMIT)
   set(DEM2D_GIT_COMMIT "unknown")
 endif()
 
-# One library holds every subsystem; the executable and the tests link it.
-file(GLOB_RECURSE DEM2D_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_SOURCE_DIR}/verification/*.cpp ${CMAKE_SOURCE_DIR}/validation/*.cpp)
+# The engine is the library a study links (installed as dem2d::dem2d, cmake/install.cmake):
+# src/ without the command line (cli/), the benchmark (bench/) and core/aligned_heap.cpp, whose
+# global operator new/delete would replace the allocator of every program linking the package.
+# Its headers need Eigen and OpenMP only; HDF5, GSL, fmt and toml++ are used in its sources.
+file(GLOB_RECURSE DEM2D_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER DEM2D_ENGINE_SOURCES EXCLUDE REGEX ".*/src/(cli|bench)/.*|.*/src/core/aligned_heap\\.cpp$")
+add_library(dem2d_engine STATIC ${DEM2D_ENGINE_SOURCES})
+target_include_directories(dem2d_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:include/dem2d>)
+target_include_directories(dem2d_engine PRIVATE ${HDF5_INCLUDE_DIRS} /usr/include/toml++)
+target_compile_definitions(dem2d_engine PUBLIC
+  DEM2D_VERSION="${PROJECT_VERSION}" DEM2D_GIT_COMMIT="${DEM2D_GIT_COMMIT}" PRIVATE TOML_EXCEPTIONS=1)
+target_link_libraries(dem2d_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE GSL::gsl fmt::fmt ${HDF5_C_LIBRARIES})
+target_compile_options(dem2d_engine PRIVATE -Wall -Wextra)
+# The headers' templates (the step, core/simd.hpp) are compiled in the study that includes
+# them, so an installed study needs the engine's -march (it sets simd_width) and its no-FMA,
+# no-contraction choice, or its steps are not the engine's bits. Only a Release build has
+# them (CMAKE_CXX_FLAGS_RELEASE); in the tree every target gets them from there.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  separate_arguments(DEM2D_ARCH_OPTIONS UNIX_COMMAND "${DEM2D_ARCH_FLAGS}")
+  target_compile_options(dem2d_engine INTERFACE "$<INSTALL_INTERFACE:${DEM2D_ARCH_OPTIONS}>")
+endif()
+
+# The rest of the program, linked by the executable and the tests: the command line, the
+# benchmark, the verification and validation cases, and core/aligned_heap.cpp.
+file(GLOB_RECURSE DEM2D_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/bench/*.cpp ${CMAKE_SOURCE_DIR}/verification/*.cpp
+     ${CMAKE_SOURCE_DIR}/validation/*.cpp)
 list(FILTER DEM2D_LIB_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
-add_library(dem2d_lib STATIC ${DEM2D_LIB_SOURCES})
+add_library(dem2d_lib STATIC ${DEM2D_LIB_SOURCES} ${CMAKE_SOURCE_DIR}/src/core/aligned_heap.cpp)
 target_include_directories(dem2d_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
   ${HDF5_INCLUDE_DIRS} /usr/include/toml++)
-target_compile_definitions(dem2d_lib PUBLIC
-  DEM2D_VERSION="${PROJECT_VERSION}" DEM2D_GIT_COMMIT="${DEM2D_GIT_COMMIT}"
-  DEM2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TOML_EXCEPTIONS=1)
-target_link_libraries(dem2d_lib PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX
+target_compile_definitions(dem2d_lib PUBLIC DEM2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TOML_EXCEPTIONS=1)
+target_link_libraries(dem2d_lib PUBLIC dem2d_engine Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES})
 target_compile_options(dem2d_lib PRIVATE -Wall -Wextra)
 
@@ -97,3 +121,6 @@ foreach(t ${DEM2D_CLI_TESTS})
   get_filename_component(tn ${t} NAME_WE)
   add_test(NAME cli_${tn} COMMAND bash ${t} $<TARGET_FILE:dem2d> ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Install rules, the CMake package (find_package(dem2d)) and the Debian packages.
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

@@ -1,0 +1,66 @@
+# Writes the man page dem2d.1 from the command's own help: `dem2d --help`, then `--help` of each
+# subcommand the main help lists, and `--version`.
+#   cmake -DEXE=path/to/dem2d -DOUT=dem2d.1 -P manpage.cmake
+if(NOT EXE OR NOT OUT)
+  message(FATAL_ERROR "manpage.cmake: set EXE and OUT")
+endif()
+
+function(run_help out_var)
+  execute_process(COMMAND ${EXE} ${ARGN} OUTPUT_VARIABLE text ERROR_VARIABLE err RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "manpage.cmake: '${EXE} ${ARGN}' failed (${rc}): ${err}")
+  endif()
+  # the usage lines name the program as it was started: the page names the installed command
+  string(REPLACE "${EXE}" "dem2d" text "${text}")
+  set(${out_var} "${text}" PARENT_SCOPE)
+endfunction()
+
+# Help text as roff: backslashes and a leading dot or quote escaped, shown as is (.nf).
+function(to_roff out_var text)
+  string(REPLACE "\\" "\\e" text "${text}")
+  string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" text "${text}")
+  string(REGEX REPLACE "\n+$" "" text "${text}")
+  set(${out_var} ".nf\n${text}\n.fi\n" PARENT_SCOPE)
+endfunction()
+
+run_help(main --help)
+run_help(version --version)
+string(STRIP "${version}" version)
+
+# The subcommands are the first words of the indented lines under "Subcommands:" (CLI11's
+# layout; some versions write it in capitals).
+set(subcommands)
+string(REPLACE "\n" ";" lines "${main}")
+set(in_list FALSE)
+foreach(line IN LISTS lines)
+  string(TOUPPER "${line}" upper)
+  if(upper MATCHES "^SUBCOMMANDS:")
+    set(in_list TRUE)
+  elseif(in_list AND line MATCHES "^  +([a-z][a-z0-9_-]*)( |$)")
+    list(APPEND subcommands ${CMAKE_MATCH_1})
+  elseif(in_list AND NOT line MATCHES "^ ")
+    set(in_list FALSE)
+  endif()
+endforeach()
+if(NOT subcommands)
+  message(FATAL_ERROR "manpage.cmake: no subcommands found in '${EXE} --help'")
+endif()
+
+string(TIMESTAMP date "%Y-%m-%d" UTC)
+to_roff(main_roff "${main}")
+string(REPLACE "\\" "\\e" version_roff "${version}")
+set(page ".TH DEM2D 1 \"${date}\" \"dem2d ${version_roff}\" \"User Commands\"\n")
+string(APPEND page ".SH NAME\ndem2d \\- 2D discrete element solver for dry granular soils\n")
+string(APPEND page ".SH SYNOPSIS\n.B dem2d\n\\fISUBCOMMAND\\fR [\\fIOPTIONS\\fR]\n")
+string(APPEND page ".SH DESCRIPTION\nThe text below is the output of \\fBdem2d \\-\\-help\\fR and of each subcommand's \\fB\\-\\-help\\fR.\n.PP\n")
+string(APPEND page "${main_roff}")
+string(APPEND page ".SH SUBCOMMANDS\n")
+foreach(sub IN LISTS subcommands)
+  run_help(sub_help ${sub} --help)
+  to_roff(sub_roff "${sub_help}")
+  string(APPEND page ".SS dem2d ${sub}\n${sub_roff}")
+endforeach()
+string(APPEND page ".SH FILES\n.TP\n.I share/dem2d/scenes/\nThe shipped example scenes (under the installation prefix).\n")
+string(APPEND page ".TP\n.I share/dem2d/docs/\nThe documentation: the scene file format (scenes.md), installing and linking (install.md).\n")
+string(APPEND page ".SH VERSION\n${version_roff}\n")
+file(WRITE "${OUT}" "${page}")
