@@ -631,6 +631,30 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
         "thesis gives no shape parameters), porosity {:.3f} and coordination {:.2f} after the frictionless "
         "compression (the thesis gives neither). A denser or better-connected sample peaks higher.\n\n",
         S.grains.size(), rc.a, S.porosity, S.coordination);
+    // which reading comes closest to the thesis at 100 kPa (Table 3.4 with eq. 1.6)
+    const double th_mob = mval_thesis(R, "phi_mob_peak_s3_100kPa");
+    std::string best;
+    double best_d = 1e300;
+    std::string rows;
+    auto reading = [&](const std::string& label, const std::string& key) {
+      const Metric* m = metric(R, key);
+      if (!m || !std::isfinite(m->value)) return;
+      const double d = m->value - th_mob;
+      rows += fmt::format("{}{} {:.2f} deg ({:+.2f})", rows.empty() ? "" : ", ", label, m->value, d);
+      if (std::abs(d) < best_d) { best_d = std::abs(d); best = label; }
+    };
+    reading("R1", "phi_mob_peak_s3_100kPa");
+    reading("R0", "psi_0_phi_mob_peak");
+    reading("R1b", "lever_own_phi_mob_peak");
+    reading("rough platens", "rough_platens_phi_mob_peak");
+    reading("psi = 1", "psi_1_phi_mob_peak");
+    fmt::format_to(o,
+                   "**Against the thesis, reading by reading** (mobilised friction at the 100 kPa peak; thesis "
+                   "{:.2f} deg): {}. The closest is {}, {:.1f} deg away; none of the readings the thesis leaves "
+                   "open reaches it, and the thesis's value lies between R0 (no rolling resistance) and R1. With "
+                   "a rolling resistance that acts, psi = 0.5 makes our sample stronger than the thesis's; psi is "
+                   "a parameter the thesis gives, so we do not tune it.\n\n",
+                   th_mob, rows, best, best_d);
   }
   {
     const auto ph = lo_hi([](const TestSummary& s) { return s.phi_mob_peak; });
