@@ -68,21 +68,20 @@ struct RollingShiftedNormal {
     h.theta += k.spin * k.dt;
     const T spring = kr * h.theta;  // the spring's torque on j; on i it is -spring
     const mask_of<T> loaded = fn > zero;
+    // the caps of the two grains: one cap for the pair with the harmonic lever, each grain's own
+    // otherwise (0 for the wall of a wall contact); the spring slides at the larger
+    const T cap_i = shifted_normal_lever(p.rolling.psi, Lever::same ? k.r_lever : k.ri, k.delta) * fn;
+    T cap_j = cap_i;
+    if constexpr (!Lever::same) cap_j = shifted_normal_lever(p.rolling.psi, k.rj, k.delta) * fn;
+    const T cap = Lever::same ? cap_i : max_of(cap_i, cap_j);
+    const mask_of<T> rolls = abs_of(spring) > cap;
+    const T m = select(rolls, sign_of(spring) * cap, spring);
+    h.theta = select(loaded, select(rolls, m / kr, h.theta), zero);
     RollingTorqueT<T> out;
     if constexpr (Lever::same) {
-      const T cap = shifted_normal_lever(p.rolling.psi, k.r_lever, k.delta) * fn;
-      const mask_of<T> rolls = abs_of(spring) > cap;
-      const T m = select(rolls, sign_of(spring) * cap, spring);
-      h.theta = select(loaded, select(rolls, m / kr, h.theta), zero);
-      out.mj = select(loaded, m, zero);
+      out.mj = select(loaded, m, zero);  // |m| <= cap: a couple
       out.mi = -out.mj;
     } else {
-      const T cap_i = shifted_normal_lever(p.rolling.psi, k.ri, k.delta) * fn;
-      const T cap_j = shifted_normal_lever(p.rolling.psi, k.rj, k.delta) * fn;  // 0 on a wall
-      const T cap = max_of(cap_i, cap_j);
-      const mask_of<T> rolls = abs_of(spring) > cap;
-      const T m = select(rolls, sign_of(spring) * cap, spring);
-      h.theta = select(loaded, select(rolls, m / kr, h.theta), zero);
       out.mi = select(loaded, -clamp_to(m, cap_i), zero);
       out.mj = select(loaded, clamp_to(m, cap_j), zero);
     }

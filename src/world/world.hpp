@@ -62,10 +62,11 @@ struct PairArrays {
   // loop it made the compiler reload every captured pointer after it.
   std::vector<std::int32_t> slip;
   std::vector<std::int32_t> param;            // index into World::pair_params
-  bool rolling = false;                       // force[p].q is M_i, not Fn
-  double normal_force(std::size_t p) const { return rolling ? fn[p] : force[p].q; }
-  double torque_i(std::size_t p) const { return rolling ? force[p].q : 0.0; }
-  double torque_j(std::size_t p) const { return rolling ? (mj.empty() ? -force[p].q : mj[p]) : 0.0; }
+  // force[p].q is M_i, not Fn, exactly when Fn has its own array (PairLayout::fn)
+  bool rolling() const { return !fn.empty(); }
+  double normal_force(std::size_t p) const { return rolling() ? fn[p] : force[p].q; }
+  double torque_i(std::size_t p) const { return rolling() ? force[p].q : 0.0; }
+  double torque_j(std::size_t p) const { return rolling() ? (mj.empty() ? -force[p].q : mj[p]) : 0.0; }
   // The storage is kept and grows with headroom (core/reuse.hpp): the pair count creeps up
   // from one rebuild to the next. Everything is zeroed; a rebuild then carries the spring
   // histories over (neighbour_update.cpp).
@@ -77,7 +78,6 @@ struct PairArrays {
     assign_reusing(theta, l.theta ? n : 0, 0.0);
     assign_reusing(mj, l.mj ? n : 0, 0.0);
     assign_reusing(slip, n, std::int32_t{0});
-    rolling = l.fn;
   }
 };
 
