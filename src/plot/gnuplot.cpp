@@ -44,7 +44,8 @@ OutputFiles prepare_output(const std::string& out_png) {
                                    out_png, dir.string(),
                                    ec ? ec.message() : std::string("not a directory")));
   }
-  // Absolute paths in the script, so `gnuplot x.gp` redraws from any folder.
+  // The script names its files relative to its own folder and gnuplot runs there, so a report
+  // folder can be moved or cloned and `gnuplot x.gp` inside it redraws the picture.
   std::error_code ec;
   fs::path stem = fs::absolute(p, ec);
   if (ec) stem = p;
@@ -86,7 +87,11 @@ void run_gnuplot(const std::string& script_path) {
   posix_spawn_file_actions_adddup2(&fa, pipefd[1], STDERR_FILENO);
   posix_spawn_file_actions_addclose(&fa, pipefd[0]);
   posix_spawn_file_actions_addclose(&fa, pipefd[1]);
-  std::string prog = "gnuplot", arg = script_path;
+  // run in the script's folder: the script names its data and pictures relative to it
+  const fs::path script(script_path);
+  const std::string dir = script.has_parent_path() ? script.parent_path().string() : std::string(".");
+  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+  std::string prog = "gnuplot", arg = script.filename().string();
   char* argv[] = {prog.data(), arg.data(), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, "gnuplot", &fa, nullptr, argv, environ);
@@ -118,6 +123,9 @@ void run_gnuplot(const std::string& script_path) {
   }
 }
 
+// A file's name inside its folder (what the script, run in that folder, calls it).
+std::string name(const std::string& path) { return fs::path(path).filename().string(); }
+
 void render(const OutputFiles& f, const std::string& data, const std::string& settings,
             const std::string& plot_command) {
   write_file(f.dat, data);
@@ -125,14 +133,14 @@ void render(const OutputFiles& f, const std::string& data, const std::string& se
   // noenhanced: titles and labels such as "sigma_v" are printed as written, not subscripted.
   std::string gp = "# written by dem2d::plot; run `gnuplot " + fs::path(f.gp).filename().string() +
                    "` to redraw\nreset\nset encoding utf8\n" +
-                   "datafile = " + quote(f.dat) + "\n" + settings + "\n";
-  gp += "set terminal pngcairo size 1000,800 noenhanced font ',12'\nset output " + quote(f.png) +
+                   "datafile = " + quote(name(f.dat)) + "\n" + settings + "\n";
+  gp += "set terminal pngcairo size 1000,800 noenhanced font ',12'\nset output " + quote(name(f.png)) +
         "\n" + cmd + "\nunset output\n";
   // The vector file has the PNG's layout: 1000 x 800 px, i.e. 10 x 8 in at 100 dpi for PDF.
   const bool pdf = fs::path(f.vector).extension() == ".pdf";
   gp += std::string(pdf ? "set terminal pdfcairo size 10in,8in noenhanced font ',12'"
                         : "set terminal svg size 1000,800 noenhanced dynamic font ',12'") +
-        "\nset output " + quote(f.vector) + "\n" + cmd + "\nunset output\n";
+        "\nset output " + quote(name(f.vector)) + "\n" + cmd + "\nunset output\n";
   write_file(f.gp, gp);
   // Remove stale pictures so the check below sees this run's files only.
   std::error_code ec;

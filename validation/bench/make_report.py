@@ -64,7 +64,7 @@ def cmd_meta(a):
             date=datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
             git_rev=sh("git -C '%s' rev-parse HEAD" % a.repo),
             git_dirty_files=len([l for l in sh("git -C '%s' status --porcelain" % a.repo).splitlines() if l.strip()]),
-            dem2d=a.dem2d, build_type=a.build_type, work=a.work, peers=a.peers,
+            dem2d=shown(a.dem2d, a.repo), build_type=a.build_type, work=a.work, peers=shown(a.peers, a.repo),
             sizes=[int(x) for x in a.sizes.split()], reps=int(a.reps), quick=bool(int(a.quick)),
             compiler=sh("c++ --version | head -1"),
             machine=dict(cpu_model=lscpu.get("Model name", platform.processor()), sockets=sockets,
@@ -100,6 +100,15 @@ def parse_time(path):
     if s:
         r["maxrss_mb"] = int(s.group(1)) / 1024.0
     return r
+
+
+def shown(path, repo):
+    """A path as the report prints it: relative to the repository when it lies inside the
+    repository's parent folder (the binary, the peers), else as given (a temporary folder)."""
+    p, r = os.path.abspath(path), os.path.abspath(repo)
+    if os.path.commonpath([p, os.path.dirname(r)]) == os.path.dirname(r):
+        return os.path.relpath(p, r)
+    return path
 
 
 def cmd_record(a):
