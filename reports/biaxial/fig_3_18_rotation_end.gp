@@ -1,7 +1,7 @@
 # written by dem2d::plot; run `gnuplot fig_3_18_rotation_end.gp` to redraw
 reset
 set encoding utf8
-datafile = '/work/main/reports/biaxial/fig_3_18_rotation_end.dat'
+datafile = 'fig_3_18_rotation_end.dat'
 set size ratio -1
 set xlabel 'x [mm]'
 set ylabel 'y [mm]'
@@ -15,10 +15,10 @@ set cblabel 'accumulated rotation [rad]'
 set style fill solid 1.0 border lc rgb '#606060'
 
 set terminal pngcairo size 1000,800 noenhanced font ',12'
-set output '/work/main/reports/biaxial/fig_3_18_rotation_end.png'
+set output 'fig_3_18_rotation_end.png'
 plot datafile index 0 using 1:2:3:4 with circles lc palette lw 0.5, datafile index 1 using 1:2 with lines lw 3 lc rgb 'black'
 unset output
 set terminal pdfcairo size 10in,8in noenhanced font ',12'
-set output '/work/main/reports/biaxial/fig_3_18_rotation_end.pdf'
+set output 'fig_3_18_rotation_end.pdf'
 plot datafile index 0 using 1:2:3:4 with circles lc palette lw 0.5, datafile index 1 using 1:2 with lines lw 3 lc rgb 'black'
 unset output
