@@ -572,10 +572,20 @@ double Simulation::quantity(const std::string& name) const {
   throw InputError(fmt::format("{}: end condition quantity '{}' is not known", scene_.source_file, name));
 }
 
+void Simulation::set_stage_hooks(std::vector<StageHooks> hooks) {
+  if (hooks.size() > scene_.stages.size())
+    throw InputError(fmt::format("set_stage_hooks: {} hooks for {} stages", hooks.size(), scene_.stages.size()));
+  hooks_ = std::move(hooks);
+}
+
 bool Simulation::stage_done(const StageSpec& st) const {
   const long long steps = world_.step - stage_start_step_;
   const double elapsed = double(steps) * world_.dt;
   const EndCondition& e = st.end;
+  if (const StageHooks* h = stage_hooks(); h && h->done) {
+    if (h->done()) return true;
+    if (e.quantity.empty() && e.duration <= 0) return false;  // the program's end only
+  }
   if (e.quantity.empty()) return steps >= stage_steps_[std::size_t(stage_)];
   if (e.max_duration > 0 && elapsed >= e.max_duration) return true;
   if (e.duration > 0 && elapsed < e.duration) return false;  // a minimum time first
@@ -630,8 +640,13 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   const long long step0 = w.step;
   // what the observer does at step k; the step is told beforehand (the steps it skips run fused)
   auto snapshot_due = [&](long long k) { return out_ && ((snap_every && k >= next_snapshot_step_) || snapshots_ == 0); };
+  // the current stage's own observer is due on its first step and every observe_every after
+  auto stage_observe_due = [&](long long k) {
+    const StageHooks* h = stage_hooks();
+    return h && h->observe && (k - stage_start_step_) % std::max(1LL, h->observe_every) == 0;
+  };
   auto observed = [&](long long k) {
-    bool due = hook || !energy0_set_ || snapshot_due(k);
+    bool due = hook || !energy0_set_ || snapshot_due(k) || stage_observe_due(k);
     for (const auto& p : probes_) due = due || k >= p.next_step;
     return due;
   };
@@ -651,11 +666,13 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
       next_snapshot_step_ = ww.step + (snap_every ? snap_every : (1LL << 62));
     }
     if (hook) hook(ww);
+    if (stage_ < int(scene_.stages.size()) && stage_observe_due(ww.step)) stage_hooks()->observe(ww);
   };
   for (; stage_ < int(scene_.stages.size()); ++stage_) {
     const StageSpec& st = scene_.stages[std::size_t(stage_)];
     if (!stage_started_) {
       for (const auto& ch : st.changes) apply_change(w, scene_, ch);
+      if (const StageHooks* h = stage_hooks(); h && h->on_start) h->on_start(w);
       stage_start_step_ = w.step;
       stage_started_ = true;
       if (!opt_.quiet) fmt::print(stderr, "stage {} '{}' at t = {:.6g} s\n", stage_ + 1, st.name, w.t);
@@ -692,7 +709,7 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   // final state: forces at the last time, one last probe row and snapshot
   S::forces(w);
   for (auto& p : probes_) p.next_step = std::min(p.next_step, w.step);
-  observer(w);
+  observer(w);  // stage_ is past the last stage: no stage observer here
   if (out_) write_snapshot();
   (void)sum;
 }

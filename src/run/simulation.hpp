@@ -44,6 +44,22 @@ struct RunSummary {
 // Per-step callback for in-memory users (verification cases): called at observer time.
 using StepHook = std::function<void(const World&)>;
 
+// The parts of a stage that a program gives in code rather than a scene file gives in keys
+// (the studies: a servo gain known once dt is, a platen speed from the consolidated height,
+// the rows of a test, an end that is a compound test). Index k belongs to Scene::stages[k];
+// an empty member does nothing. The stage runs in the same loop as every other, with the
+// same guards, checkpoints, progress and stops.
+struct StageHooks {
+  std::function<void(World&)> on_start;        // after the stage's setting changes
+  // At observer time (forces, positions and velocities at t_k) on the stage's first step and
+  // every observe_every steps after it; a step nobody observes runs fused (world/step.hpp).
+  std::function<void(const World&)> observe;
+  long long observe_every = 1;
+  // Checked after every step; true ends the stage. A stage whose scene end condition is empty
+  // (no duration, no quantity) ends only by this; otherwise by whichever comes first.
+  std::function<bool()> done;
+};
+
 class Simulation {
  public:
   Simulation(Scene scene, RunOptions opt);
@@ -52,6 +68,8 @@ class Simulation {
   // The same with the scene given (the file's scene text is not read).
   static Simulation resume_with_scene(Scene scene, const std::string& h5_path, RunOptions opt);
   RunSummary run(const StepHook& hook = nullptr);
+  // Programmatic parts of the stages (StageHooks); call before run().
+  void set_stage_hooks(std::vector<StageHooks> hooks);
   World& world() { return world_; }
   const Scene& scene() const { return scene_; }
   const BuildReport& build_report() const { return report_; }
@@ -95,6 +113,10 @@ class Simulation {
   long long next_snapshot_step_ = 0;
   long long next_checkpoint_step_ = -1;
   std::vector<double> row_;
+  std::vector<StageHooks> hooks_;
+  const StageHooks* stage_hooks() const {
+    return std::size_t(stage_) < hooks_.size() ? &hooks_[std::size_t(stage_)] : nullptr;
+  }
 };
 
 // Set by SIGINT / SIGTERM; the run writes a checkpoint and closes its file.
