@@ -14,6 +14,8 @@
 // from P sin(beta) and from the onset at tan(beta) = mu_s. The contact point travels up the
 // plate by r beta (the grain does not turn while the normal does), 0.9 mm: the plate is
 // 10 cm long, and the grain slides down by about 1.6 mm in the 0.06 s hold.
+#include "verification/tangential_incline_onset.hpp"
+
 #include "verification/case_support.hpp"
 #include <algorithm>
 #include <cmath>
@@ -21,20 +23,20 @@
 
 namespace dem2d::verify {
 
-namespace {
-
-std::vector<Result> run_case(const Options& opt) {
+InclineRun incline_run(double dt_factor, double hold_s) {
   const ContactParams c = table_3_2();
-  const double rho = 2600.0, r = 2e-3, g = 9.81, omega = 0.5;
-  const double kn = c.normal.kn, mu_s = c.tangential.mu_s, mu_k = c.tangential.mu_k;
+  InclineRun o;
+  const double rho = o.rho, r = o.r, g = o.g, omega = o.omega;
+  const double kn = c.normal.kn, mu_s = c.tangential.mu_s;
   const double m = rho * pi * r * r, P = m * g;
   const double beta_onset = std::atan(mu_s);
+  o.m = m; o.P = P; o.mu_s = mu_s; o.mu_k = c.tangential.mu_k;
 
   Scene s = base_scene(c, rho);
   s.tangential = TangentialLawKind::stick_slip;
   s.gravity = Vec2(0.0, -g);
   s.groups[0].lock_rotation = true;
-  s.time_step.eps = 0.02 * opt.dt_factor;  // dt = 1.04e-6 s at the default (thesis eq. 2.27)
+  s.time_step.eps = 0.02 * dt_factor;  // dt = 1.04e-6 s at the default (thesis eq. 2.27)
   s.grains.inline_grains = {grain(0.0, r - P / kn, r)};  // at its equilibrium overlap
   WallSpec plate = wall("plate", Vec2(-0.05, 0.0), Vec2(0.05, 0.0), c);
   plate.motion = WallMotionKind::rotate;
@@ -46,24 +48,33 @@ std::vector<Result> run_case(const Options& opt) {
   tilt.end.compare = Compare::above;
   tilt.end.value = beta_onset;
   tilt.end.max_duration = 2.0 * beta_onset / omega;  // a guard; the angle ends the stage
-  StageSpec hold = stage("hold", 0.06);
+  StageSpec hold = stage("hold", hold_s);
   hold.changes.push_back({"walls.plate.omega", {0.0}});
   s.stages = {tilt, hold};
 
-  struct Row { double t, beta, ft, fn, vt; bool slip; };
-  std::vector<Row> rows;
-  double dt = 0.0;
   auto hook = [&](const World& w) {
-    dt = w.dt;
+    o.dt = w.dt;
     const Wall& pl = w.walls[0];
     const bool touching = !w.cw.fn.empty();
     const Vec2 t_hat = pl.unit();
     // s = n turned +90 deg with n from the grain down to the plate: s is the up-slope unit
     // vector, so ft > 0 is friction holding the grain against gravity.
-    rows.push_back({w.t, pl.angle, touching ? w.cw.ft[0] : 0.0, touching ? w.cw.fn[0] : 0.0,
-                    vel_x(w, 0) * t_hat.x() + vel_y(w, 0) * t_hat.y(), touching && w.cw.slip[0] != 0});
+    o.rows.push_back({w.t, pl.angle, touching ? w.cw.ft[0] : 0.0, touching ? w.cw.fn[0] : 0.0,
+                      vel_x(w, 0) * t_hat.x() + vel_y(w, 0) * t_hat.y(), touching && w.cw.slip[0] != 0});
   };
-  const double wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook);
+  return o;
+}
+
+namespace {
+
+std::vector<Result> run_case(const Options& opt) {
+  const InclineRun run = incline_run(opt.dt_factor);
+  const double r = run.r, g = run.g, omega = run.omega;
+  const double mu_s = run.mu_s, mu_k = run.mu_k, m = run.m, P = run.P;
+  const std::vector<InclineRow>& rows = run.rows;
+  using Row = InclineRow;
+  const double dt = run.dt, wall_s = run.wall_s;
   std::vector<Result> out;
 
   // End of the tilt: the first row at which the plate angle has stopped growing.

@@ -29,6 +29,8 @@
 // after 0.73, 2.9 and 11.6 s at dt x4, x1, x0.25). So the thesis's Coulomb result holds at
 // any finite step, but as dt -> 0 the creep vanishes (the exact Coulomb solution would stick);
 // the Coulomb run is therefore given a time budget proportional to 1/dt.
+#include "verification/tangential_laws_tray.hpp"
+
 #include "verification/case_support.hpp"
 #include <algorithm>
 #include <cmath>
@@ -36,17 +38,11 @@
 
 namespace dem2d::verify {
 
-namespace {
+double TrayGeometry::dy0() const { return std::sqrt(4 * r * r - dx() * dx()); }
 
-struct LawRun {
-  double y_end = 0, t_bottom = -1, fy_contacts = 0, ft_gg_end = 0, ft_gg_dev = 0;
-  double wall_s = 0, dt = 0;
-  double w_normal_gg = 0, w_friction_gg = 0, w_walls = 0;  // shares of the weight at the end
-};
-
-LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, double dy0, double hold_time) {
+Scene tray_scene(TangentialLawKind law, double dt_factor, const TrayGeometry& geo, double hold_time) {
   const ContactParams c = table_3_2();
-  const double rho = 2600.0, g = 9.81;
+  const double rho = 2600.0, g = 9.81, r = geo.r, L = geo.L(), dy0 = geo.dy0();
   Scene s = base_scene(c, rho);
   s.tangential = law;
   s.gravity = Vec2(0.0, -g);
@@ -64,8 +60,15 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
   fall.end.value = r;
   fall.end.max_duration = hold_time;
   s.stages = {fall, stage("rest", 0.2)};
+  return s;
+}
 
-  LawRun o;
+TrayRun tray_run(TangentialLawKind law, double dt_factor, const TrayGeometry& geo, double hold_time,
+                 std::size_t bin_steps) {
+  const double r = geo.r;
+  const Scene s = tray_scene(law, dt_factor, geo, hold_time);
+  TrayRun o;
+  o.height = o.ft_gg = o.fn_gg = BinnedSeries(bin_steps);
   double t_end = 0;
   std::vector<std::pair<double, double>> ft_hist;  // (t, grain-grain ft)
   auto hook = [&](const World& w) {
@@ -75,11 +78,11 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
     if (o.t_bottom < 0 && w.g.y[0] < r) o.t_bottom = w.t;
     // vertical contact force on grain 1, summed from its contacts (force on the first body
     // of a pair is (fx, fy); grain 1 is index 0, so always the first body)
-    double fy = 0, ft_gg = 0, fw = 0;
+    double fy = 0, ft_gg = 0, fn_gg = 0, fw = 0;
     for (std::size_t p = 0; p < w.pairs.size(); ++p)
       if (w.pairs.i[p] == 0 && w.cg.normal_force(p) > 0) {
         const PairState ps = w.pair_state(p);
-        fy += w.cg.force[p].fy; ft_gg = ps.ft;
+        fy += w.cg.force[p].fy; ft_gg = ps.ft; fn_gg = ps.fn;
         // force on i is -Fn n + Ft s, s = (-ny, nx): vertical parts -Fn ny and Ft nx
         o.w_normal_gg = -ps.fn * ps.ny;
         o.w_friction_gg = ps.ft * ps.nx;
@@ -89,8 +92,14 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
     o.fy_contacts = fy;
     o.w_walls = fw;
     ft_hist.push_back({w.t, ft_gg});
+    if (bin_steps > 0) {
+      o.height.add(w.t, w.g.y[0] - r);
+      o.ft_gg.add(w.t, ft_gg);
+      o.fn_gg.add(w.t, fn_gg);
+    }
   };
   o.wall_s = run_in_memory(s, hook);
+  if (bin_steps > 0) { o.height.finish(); o.ft_gg.finish(); o.fn_gg.finish(); }
   o.ft_gg_end = ft_hist.back().second;
   // constancy of the grain-grain tangential force over the last second
   for (const auto& [t, f] : ft_hist)
@@ -98,9 +107,11 @@ LawRun run_law(TangentialLawKind law, double dt_factor, double r, double L, doub
   return o;
 }
 
+namespace {
+
 std::vector<Result> run_case(const Options& opt) {
-  const double r = 5e-3, e = 10e-6, L = 4 * r - e;
-  const double dx = L - 2 * r, dy0 = std::sqrt(4 * r * r - dx * dx);
+  const TrayGeometry geo;
+  const double r = geo.r, dy0 = geo.dy0();
   const double m = 2600.0 * pi * r * r, g = 9.81;
   std::vector<Result> out;
   struct Law { const char* name; TangentialLawKind kind; bool held; };
@@ -112,7 +123,7 @@ std::vector<Result> run_case(const Options& opt) {
     // Coulomb's creep speed scales with dt (header): 8 s / dt_factor, where it needs 2.9 s /
     // dt_factor. The others are run for the 3 s of the thesis's Fig. 3.11.
     const double hold = law.kind == TangentialLawKind::coulomb ? 8.0 / opt.dt_factor : 3.0;
-    const LawRun o = run_law(law.kind, opt.dt_factor, r, L, dy0, hold);
+    const TrayRun o = tray_run(law.kind, opt.dt_factor, geo, hold);
     // Fall fraction: 0 at the start, 1 when grain 1 touches the floor (y1 = r).
     const double frac = (r + dy0 - o.y_end) / dy0;
     const std::string tb = o.t_bottom >= 0 ? fmt::format("bottom reached at t = {:.4g} s", o.t_bottom) : "bottom not reached";

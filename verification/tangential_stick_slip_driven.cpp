@@ -15,6 +15,8 @@
 // travels (2 (mu_s - mu_k) Fn - nu_s V) / Ks, 1.0 % shorter than the textbook period
 // 2 (mu_s - mu_k) Fn / Ks, and the tooth mean is mu_k Fn + nu_s V / 2. Both refinements are
 // derived here from the law as the thesis writes it; the rows state which one they use.
+#include "verification/tangential_stick_slip_driven.hpp"
+
 #include "verification/case_support.hpp"
 #include <algorithm>
 #include <cmath>
@@ -22,15 +24,15 @@
 
 namespace dem2d::verify {
 
-namespace {
-
-std::vector<Result> run_case(const Options& opt) {
+DrivenGrainRun driven_grain_run(double dt_factor, double teeth) {
   const ContactParams c = table_3_2();
-  const double rho = 2600.0, r = 2e-3, g = 9.81, V = 1e-5;
+  DrivenGrainRun o;
+  const double rho = o.rho, r = o.r, g = o.g, V = o.V;
   const double kn = c.normal.kn, ks = c.tangential.ks, nu_s = c.tangential.nu_s;
   const double mu_s = c.tangential.mu_s, mu_k = c.tangential.mu_k;
   const double m = rho * pi * r * r;
   const double Fn = m * g;  // normal force at rest on a horizontal wall
+  o.ks = ks; o.nu_s = nu_s; o.mu_s = mu_s; o.mu_k = mu_k; o.Fn = Fn;
 
   Scene s = base_scene(c, rho);
   s.tangential = TangentialLawKind::stick_slip;
@@ -39,30 +41,42 @@ std::vector<Result> run_case(const Options& opt) {
   s.groups[0].lock_rotation = true;   // translation only (thesis 3.5: no rolling)
   // Default step from eps = 0.02 (thesis eq. 2.27): dt = 1.04e-6 s, so the force rises by
   // Ks V dt = 1.0e-4 N per step, 6e-4 of mu_s Fn, and a tooth takes about 320 steps.
-  s.time_step.eps = 0.02 * opt.dt_factor;
+  s.time_step.eps = 0.02 * dt_factor;
   s.grains.inline_grains = {grain(0.0, r - Fn / kn, r, V, 0.0)};
   s.walls.push_back(wall("floor", Vec2(-0.01, 0.0), Vec2(0.01, 0.0), c));
 
-  const double x_first = (mu_s * Fn - nu_s * V) / ks;                  // first rise, see above
-  const double period_ref = 2.0 * (mu_s - mu_k) * Fn / ks;              // the textbook period
-  const double period_law = (2.0 * (mu_s - mu_k) * Fn - nu_s * V) / ks;  // with the dashpot offset
-  // Run for the first rise and 20 teeth (8.3 ms simulated, 8000 steps at the default dt).
-  s.stages = {stage("drive", (x_first + 20.5 * period_law) / V)};
+  o.x_first = (mu_s * Fn - nu_s * V) / ks;                   // first rise, see the case's header
+  o.period_ref = 2.0 * (mu_s - mu_k) * Fn / ks;               // the textbook period
+  o.period_law = (2.0 * (mu_s - mu_k) * Fn - nu_s * V) / ks;  // with the dashpot offset
+  // The case runs the first rise and 20 teeth (8.3 ms simulated, 8000 steps at the default dt).
+  s.stages = {stage("drive", (o.x_first + teeth * o.period_law) / V)};
 
-  std::vector<double> x, ft, fn;
-  std::vector<char> slip;
-  double dt = 0.0;
   auto hook = [&](const World& w) {
-    dt = w.dt;
-    x.push_back(w.g.x[0]);
+    o.dt = w.dt;
+    o.x.push_back(w.g.x[0]);
     // friction on the grain along s = +x (n points down to the wall); it opposes the motion,
     // so -ft is its magnitude while the spring is loaded by the drive
     const bool touching = !w.cw.fn.empty();
-    ft.push_back(touching ? -w.cw.ft[0] : 0.0);
-    fn.push_back(touching ? w.cw.fn[0] : 0.0);
-    slip.push_back(touching ? char(w.cw.slip[0]) : 0);
+    o.ft.push_back(touching ? -w.cw.ft[0] : 0.0);
+    o.fn.push_back(touching ? w.cw.fn[0] : 0.0);
+    o.ds.push_back(touching && !w.cw.ds.empty() ? w.cw.ds[0] : 0.0);
+    o.slip.push_back(touching ? char(w.cw.slip[0]) : 0);
   };
-  const double wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook);
+  return o;
+}
+
+namespace {
+
+std::vector<Result> run_case(const Options& opt) {
+  const DrivenGrainRun run = driven_grain_run(opt.dt_factor);
+  const double V = run.V, ks = run.ks, nu_s = run.nu_s, mu_s = run.mu_s, mu_k = run.mu_k, Fn = run.Fn;
+  const double x_first = run.x_first, period_ref = run.period_ref, period_law = run.period_law;
+  const std::vector<double>& x = run.x;
+  const std::vector<double>& ft = run.ft;
+  const std::vector<double>& fn = run.fn;
+  const std::vector<char>& slip = run.slip;
+  const double dt = run.dt, wall_s = run.wall_s;
 
   std::vector<std::size_t> S;  // steps at which the contact slipped
   for (std::size_t k = 0; k < slip.size(); ++k) if (slip[k]) S.push_back(k);

@@ -27,6 +27,8 @@
 //  - All walls are frictionless; the grain-grain law is the one-mu visco-elastic law of
 //    chapter 4 with mu = 0, 0.02, 0.4 (mu = 0 during stage 1, so the cycle starts with no
 //    tangential force, as after the thesis's frictionless isotropic confinement).
+#include "verification/three_grain_k0.hpp"
+
 #include "measure/fabric_tensor.hpp"
 #include "measure/stress_tensor.hpp"
 #include "verification/case_support.hpp"
@@ -36,14 +38,8 @@
 
 namespace dem2d::verify {
 
-namespace {
+namespace three_grain {
 
-constexpr double radius = 1e-3;            // Table 3.3, r_max = 1 mm
-constexpr double half_gap = 1.15 * radius; // bottom grain centres at x = +-1.15 r
-constexpr double x_wall = half_gap + radius;
-constexpr double width = 2 * x_wall;       // loaded length of the top plate
-
-// The load path: sigma_v at the end of each stage [Pa], after the 10 kPa confinement.
 std::vector<double> load_path() {
   std::vector<double> p = {10e3};
   for (int k = 2; k <= 10; ++k) p.push_back(k * 10e3);
@@ -51,12 +47,7 @@ std::vector<double> load_path() {
   return p;
 }
 
-// What is measured on the two grain-grain contacts.
-struct Point {
-  double k0 = 0, f = 0, alpha = 0, cot2 = 0, mobilised = 0;  // mobilised: |Ft|/Fn
-};
-
-Point measure_records(const std::vector<ContactRecord>& cs) {
+Point measure_contacts(const std::vector<ContactRecord>& cs) {
   std::vector<ContactRecord> gg;
   for (const auto& c : cs) if (!c.is_wall()) gg.push_back(c);
   Point p;
@@ -84,6 +75,7 @@ Point measure_records(const std::vector<ContactRecord>& cs) {
 // force on the bottom grain ft = -ks D along s with D = sum (dB - dT).s (thesis eq. 3.7),
 // capped at mu Fn (eq. 2.11-2.12: the spring then holds exactly mu Fn). Walls: linear springs
 // kn, frictionless; the plate pushes the top grain down with sigma_v times the width.
+namespace {
 struct QuasiStatic {
   ContactParams c;
   double mu = 0;
@@ -157,8 +149,10 @@ struct QuasiStatic {
   }
 };
 
+}  // namespace
+
 // Reference points at the end of every stage of the path: stage 1 frictionless, then mu.
-std::vector<Point> reference_path(const ContactParams& c, double mu) {
+std::vector<Point> reference_path(const ContactParams& c, double mu, std::vector<RefPoint>* dense) {
   QuasiStatic qs;
   qs.c = c;
   qs.mu = 0.0;
@@ -172,7 +166,11 @@ std::vector<Point> reference_path(const ContactParams& c, double mu) {
   double prev = 0.0;
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (k == 1) qs.mu = mu;
-    for (int i = 1; i <= sub; ++i) qs.solve(prev + (path[k] - prev) * double(i) / sub);
+    for (int i = 1; i <= sub; ++i) {
+      const double load = prev + (path[k] - prev) * double(i) / sub;
+      qs.solve(load);
+      if (dense) dense->push_back({load, k < n_load, qs.point(load)});
+    }
     prev = path[k];
     out.push_back(qs.point(path[k]));
   }
@@ -180,13 +178,8 @@ std::vector<Point> reference_path(const ContactParams& c, double mu) {
 }
 
 // ---------------------------------------------------------------------------------------
-struct Run {
-  std::vector<Point> points;   // end of each stage
-  std::vector<double> sigma_v; // plate stress measured at the end of each stage [Pa]
-  double wall_s = 0, dt = 0;
-};
-
-Run simulate(double mu, double dt_factor, double max_speed, double stage_s) {
+Run simulate(const CycleOptions& o) {
+  const double mu = o.mu, dt_factor = o.dt_factor, max_speed = o.max_speed, stage_s = o.stage_s;
   ContactParams c = table_3_3();
   c.tangential.mu_s = c.tangential.mu_k = 0.0;  // frictionless confinement (stage 1)
   ContactParams smooth = table_3_3();
@@ -244,20 +237,39 @@ Run simulate(double mu, double dt_factor, double max_speed, double stage_s) {
       end_step = 0;
     }
     if (next < stage_end.size() && w.step == stage_end[next]) {
-      run.points.push_back(measure_records(w.contact_records(false)));
+      run.points.push_back(measure_contacts(w.contact_records(false)));
       for (const Wall& pl : w.walls)
         if (pl.name == "top") run.sigma_v.push_back(-pl.force.dot(pl.servo.direction) / width);
+      if (o.keep_states) {
+        State st;
+        st.grains = w.g;
+        for (const Wall& pl : w.walls) st.walls.push_back({pl.a, pl.b});
+        st.contacts = w.contact_records(false);
+        run.states.push_back(std::move(st));
+      }
       ++next;
+    }
+    if (o.trace_every > 0 && w.step % o.trace_every == 0) {
+      run.trace_t.push_back(w.t);
+      for (const Wall& pl : w.walls)
+        if (pl.name == "top") run.trace_sigma_v.push_back(-pl.force.dot(pl.servo.direction) / width);
+      run.trace.push_back(measure_contacts(w.contact_records(false)));
     }
   };
   run.wall_s = run_in_memory(s, hook);
   return run;
 }
 
+}  // namespace three_grain
+
+namespace {
+
+using namespace three_grain;
+
 std::vector<Result> run_case(const Options& opt) {
   std::vector<Result> out;
   const auto path = load_path();
-  const std::size_t n_load = 10;  // path[0..9] loading (10..100 kPa), path[9..18] unloading
+  // n_load = 10: path[0..9] loading (10..100 kPa), path[9..18] unloading
   // Stages of 25 ms (the confinement 50 ms); the plate speed is capped at 0.5 mm/s, so each
   // 10 kPa step is a ramp of at most 19 ms (plate travel about 9.5 um), slow against the
   // contact periods (0.2 ms), and then at least 6 ms to settle (normal decay time
@@ -275,7 +287,12 @@ std::vector<Result> run_case(const Options& opt) {
   double noise = 0;  // frictionless same-path mismatch, the numerical noise of K0
   double min_ref_gap = 1e300;
   for (double mu : {0.0, 0.02, 0.4}) {
-    const Run run = simulate(mu, opt.dt_factor, vmax, stage_s);
+    CycleOptions ro;
+    ro.mu = mu;
+    ro.dt_factor = opt.dt_factor;
+    ro.max_speed = vmax;
+    ro.stage_s = stage_s;
+    const Run run = simulate(ro);
     const auto ref = reference_path(table_3_3(), mu);
     if (run.points.size() != path.size()) {
       out.push_back(Result::compare(fmt::format("stages_recorded_mu{}", mu), run.dt, double(run.points.size()),
