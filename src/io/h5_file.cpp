@@ -3,6 +3,7 @@
 // Only version-neutral calls are used (no H5Literate/H5Oget_info, whose signatures changed
 // in 1.12), so the code also builds against HDF5 1.12 and 1.14.
 #include "io/h5_file.hpp"
+#include "core/split.hpp"
 
 #include <hdf5.h>
 
@@ -115,21 +116,6 @@ const char* class_name(H5T_class_t c) {
     default:
       return "a non-numeric type";
   }
-}
-
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
 }
 
 // Rows per chunk: 1024, fewer for wide tables so a chunk fits HDF5's 1 MiB chunk cache.
@@ -740,7 +726,7 @@ void File::series_truncate(const std::string& path, std::size_t rows) {
 }
 
 std::vector<std::string> File::series_columns(const std::string& path) const {
-  return split_commas(attr_string(path, "columns"));
+  return split(attr_string(path, "columns"), ',');
 }
 
 void File::flush() {

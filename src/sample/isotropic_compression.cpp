@@ -8,6 +8,8 @@
 #include "world/build_world.hpp"
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
+#include "sample/equilibrium_stage.hpp"
+#include "run/simulation.hpp"
 
 #include <fmt/format.h>
 
@@ -130,12 +132,6 @@ Scene make_scene(const Recipe& rc, const Layout& L, double v_side, double v_cap)
   return s;
 }
 
-double wall_stress(const Wall& w, const std::vector<Wall>& all) {
-  // As the servo measures it (walls/wall_motion.cpp): the push of the grains against the
-  // wall's inward direction, per loaded length.
-  return -w.force.dot(w.servo.direction) / servo_loaded_length(w, all);
-}
-
 
 measure::Box inner_box(const std::vector<Wall>& w) {
   return {w[wall_left].a.x(), w[wall_right].a.x(), w[wall_bottom].a.y(), w[wall_top].a.y()};
@@ -218,66 +214,54 @@ Prepared compress_isotropic(const Recipe& rc, bool progress) {
   const double v_cap = 0.5 * eps_dot * L.h0;
   double v_side = 0.5 * eps_dot * L.w0;
   if (L.h0 > rc.height && L.w0 > rc.width) v_side = v_cap * (L.w0 - rc.width) / (L.h0 - rc.height);
-  const Scene scene = make_scene(rc, L, v_side, v_cap);
-  World w = build_world(scene);
+  Scene scene = make_scene(rc, L, v_side, v_cap);
+  scene.stages = {StageSpec{"compression", {}, {}}};  // ends by the equilibrium test only
+  RunOptions ro;
+  ro.quiet = true;
+  ro.write_file = false;
+  Simulation sim(std::move(scene), ro);
+  World& w = sim.world();
   const double alpha = servo_gain(rc.contact, w.dt);  // dt is known once the world is built
   for (auto& wl : w.walls) wl.servo.alpha = alpha;
-
-  std::optional<World> final_state;
-  double last_unbalanced = std::numeric_limits<double>::infinity();
-  std::vector<double> last_stress(4, 0.0);
-  auto last_print = t0;
   if (progress)
     fmt::print(stderr, "prepare: {} grains in a {:.4g} x {:.4g} mm box, dt = {:.4g} s, wall speed caps {:.3g} (top, bottom) and {:.3g} m/s (sides), servo gain {:.3g}\n",
                w.n_grains(), L.w0 * 1e3, L.h0 * 1e3, w.dt, v_cap, v_side, alpha);
 
-  auto check = [&](const World& ww) {
-    for (int k = 0; k < 4; ++k) last_stress[k] = wall_stress(ww.walls[k], ww.walls);
-    bool stresses_ok = true;
-    for (double s : last_stress)
-      stresses_ok = stresses_ok && std::abs(s - rc.pressure) <= rc.stress_tolerance * rc.pressure;
-    // The contact list is only needed once the walls carry the target.
-    if (!stresses_ok) { last_unbalanced = std::numeric_limits<double>::infinity(); return; }
-    last_unbalanced = measure::unbalanced_force_ratio_loaded(ww.g, ww.contact_records(true));
-    if (last_unbalanced < rc.unbalanced_tolerance) final_state = ww;  // the state at t_k
+  EquilibriumCriterion crit;
+  crit.stress_tolerance = rc.stress_tolerance;
+  crit.unbalanced_tolerance = rc.unbalanced_tolerance;
+  crit.check_every = check_every;
+  crit.max_time = rc.max_time;
+  crit.label = "prepare";
+  crit.hint = "raise max_time, or loosen the tolerances in the recipe";
+  crit.keep_state = true;
+  auto state = std::make_shared<EquilibriumState>();
+  auto last_print = t0;
+  auto show = [&](const World& ww, const EquilibriumState& es) {
+    if (!progress || (ww.step & 1023) != 0) return;
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - last_print).count() <= 2.0) return;
+    last_print = now;
+    const auto b = inner_box(ww.walls);
+    // The unbalanced ratio is only evaluated once the walls carry the target.
+    const std::string ub = std::isfinite(es.unbalanced) ? fmt::format("{:.2e}", es.unbalanced) : "-";
+    fmt::print(stderr, "\r  t = {:.4f} s  step {}  box {:.2f} x {:.2f} mm  wall stress {:.3g}/{:.3g}/{:.3g}/{:.3g} kPa"
+                       "  unbalanced {}   ",
+               ww.t, ww.step, (b.xmax - b.xmin) * 1e3, (b.ymax - b.ymin) * 1e3, es.stress[0] / 1e3,
+               es.stress[1] / 1e3, es.stress[2] / 1e3, es.stress[3] / 1e3, ub);
   };
+  sim.set_stage_hooks({equilibrium_stage(crit, state, show)});
+  try {
+    sim.run();
+  } catch (const InstabilityError& e) {
+    throw InstabilityError(fmt::format("prepare: {}; lower eps (now {}) or inertial_number (now {})", e.what(), rc.eps,
+                                       rc.inertial_number),
+                           e.step, e.grain);
+  }
+  const double last_unbalanced = state->unbalanced;
+  const std::vector<double> last_stress = state->stress;
 
-  with_model(w, [&](auto model) {
-    using S = Stepper<decltype(model)>;
-    while (!final_state) {
-      const bool due = w.step % check_every == 0;
-      const StepFlags f = S::step(w, [&](const World& ww) { check(ww); }, due);
-      if (f.overlap_too_large || f.not_finite)
-        throw InstabilityError(fmt::format("prepare: unstable at step {} (t = {:.6g} s): {}; lower eps "
-                                           "(now {}) or inertial_number (now {})", w.step, w.t,
-                                           f.not_finite ? "a position is not finite" : "an overlap above half a radius",
-                                           rc.eps, rc.inertial_number),
-                               w.step, -1);
-      if (!final_state && w.t >= rc.max_time)
-        throw InputError(fmt::format(
-            "prepare: no static equilibrium after max_time = {} s of simulated time ({} steps): unbalanced force "
-            "ratio {:.3g} (tolerance {}; inf: not evaluated while a wall is off the target), wall stresses {:.4g}, {:.4g}, {:.4g}, {:.4g} kPa (target {:.4g} kPa within "
-            "{:.3g} %); raise max_time, or loosen the tolerances in the recipe",
-            rc.max_time, w.step, last_unbalanced, rc.unbalanced_tolerance, last_stress[0] / 1e3,
-            last_stress[1] / 1e3, last_stress[2] / 1e3, last_stress[3] / 1e3, rc.pressure / 1e3,
-            100 * rc.stress_tolerance));
-      if (progress && (w.step & 1023) == 0) {
-        const auto now = clock::now();
-        if (std::chrono::duration<double>(now - last_print).count() > 2.0) {
-          last_print = now;
-          const auto b = inner_box(w.walls);
-          // The unbalanced ratio is only evaluated once the walls carry the target.
-          const std::string ub = std::isfinite(last_unbalanced) ? fmt::format("{:.2e}", last_unbalanced) : "-";
-          fmt::print(stderr, "\r  t = {:.4f} s  step {}  box {:.2f} x {:.2f} mm  wall stress {:.3g}/{:.3g}/{:.3g}/{:.3g} kPa"
-                             "  unbalanced {}   ",
-                     w.t, w.step, (b.xmax - b.xmin) * 1e3, (b.ymax - b.ymin) * 1e3, last_stress[0] / 1e3,
-                     last_stress[1] / 1e3, last_stress[2] / 1e3, last_stress[3] / 1e3, ub);
-        }
-      }
-    }
-  });
-
-  const World& fw = *final_state;
+  const World& fw = *state->state;
   Prepared p;
   p.recipe = rc;
   p.grains = fw.g;

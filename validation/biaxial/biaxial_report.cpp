@@ -6,6 +6,8 @@
 
 #include "io/h5_file.hpp"
 #include "plot/gnuplot.hpp"
+#include "validation/study/commit_stamp.hpp"
+#include "validation/study/report_writer.hpp"
 #include "plot/pictures.hpp"
 #include "sample/voivret_psd.hpp"
 
@@ -40,33 +42,14 @@ std::string role_label(const std::string& role) {
   return role;
 }
 
-std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
 // A table cell: "-" for a number the thesis does not give.
 std::string cell(double v, int prec = 2) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, prec) : std::string("-");
 }
 
-const Metric* metric(const StudyResult& r, const std::string& name) {
-  for (const auto& m : r.metrics)
-    if (m.name == name) return &m;
-  return nullptr;
-}
-double mval(const StudyResult& r, const std::string& name) {
-  const Metric* m = metric(r, name);
-  return m ? m->value : nan_v;
-}
-double mval_thesis(const StudyResult& r, const std::string& name) {
-  const Metric* m = metric(r, name);
-  return m ? m->thesis : nan_v;
-}
+const Metric* metric(const StudyResult& r, const std::string& name) { return study::find_metric(r.metrics, name); }
+double mval(const StudyResult& r, const std::string& name) { return study::metric_value(r.metrics, name); }
+double mval_thesis(const StudyResult& r, const std::string& name) { return study::metric_thesis(r.metrics, name); }
 
 // Series of one test's rows, x and y picked by a function.
 template <class FX, class FY>
@@ -172,15 +155,15 @@ void write_snapshot(h5::File& f, const std::string& g, const Snapshot& s) {
   f.set_attr(g, "box", std::vector<double>{s.xmin, s.xmax, s.ymin, s.ymax});
 }
 
-void write_h5(const StudyResult& R, const std::string& path) {
+void write_h5(const StudyResult& R, const std::string& path, const std::string& commit, double wall_s) {
   h5::File f = h5::File::create(path);
   f.set_attr("/", "program", "dem2d reproduce biaxial");
   f.set_attr("/", "version", DEM2D_VERSION);
-  f.set_attr("/", "git_commit", R.commit);
+  f.set_attr("/", "git_commit", commit);
   f.set_attr("/", "size", R.options.size);
   f.set_attr("/", "grains", (long long)R.sample.grains.size());
-  f.set_attr("/", "wall_s", R.wall_s);
-  f.set_attr("/", "threads", R.threads);
+  f.set_attr("/", "wall_s", wall_s);
+  f.set_attr("/", "threads", R.options.jobs);
   f.set_attr("/", "residual_window", R.residual_window);
   f.ensure_group("/sample");
   f.write("/sample/diameters", R.sample.diameters);
@@ -240,39 +223,11 @@ void write_h5(const StudyResult& R, const std::string& path) {
   circles("residual", false);
 }
 
-void write_summary_json(const StudyResult& R, const std::string& path) {
-  std::ofstream js(path);
-  if (!js) throw InputError(fmt::format("cannot write '{}'", path));
-  js << "{\"study\": \"biaxial\", \"size\": " << jstr(R.options.size) << ", \"grains\": " << R.sample.grains.size()
-     << ", \"wall_s\": " << jnum(R.wall_s) << ", \"threads\": " << R.threads << ", \"commit\": " << jstr(R.commit)
-     << ",\n \"metrics\": [\n";
-  for (std::size_t k = 0; k < R.metrics.size(); ++k) {
-    const Metric& m = R.metrics[k];
-    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << jnum(m.value) << ", \"thesis\": " << jnum(m.thesis)
-       << ", \"unit\": " << jstr(m.unit) << ", \"note\": " << jstr(m.note) << "}"
-       << (k + 1 < R.metrics.size() ? ",\n" : "\n");
-  }
-  js << " ],\n \"checks\": [\n";
-  bool all = true;
-  for (std::size_t k = 0; k < R.checks.size(); ++k) {
-    const Check& c = R.checks[k];
-    all = all && (c.pass || !c.asserted);
-    js << "  {\"name\": " << jstr(c.name) << ", \"pass\": " << (c.pass ? "true" : "false")
-       << ", \"asserted\": " << (c.asserted ? "true" : "false") << ", \"detail\": " << jstr(c.detail) << "}"
-       << (k + 1 < R.checks.size() ? ",\n" : "\n");
-  }
-  js << " ],\n \"pass\": " << (all ? "true" : "false") << "}\n";
-}
-
 // ------------------------------------------------------------------------------- report.md
 
-std::string fmt_time(double s) {
-  if (s < 120) return fmt::format("{:.1f} s", s);
-  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
-  return fmt::format("{:.2f} h", s / 3600);
-}
+std::string fmt_time(double s) { return study::format_duration(s); }
 
-void write_report_md(const StudyResult& R, const std::string& path, const std::map<std::string, double>& clips) {
+study::Text write_report_md(const StudyResult& R, double wall_s, const std::map<std::string, double>& clips) {
   const auto& S = R.sample;
   const auto& rc = S.recipe;
   const TestResult* mid = nullptr;
@@ -293,19 +248,10 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
   std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  fmt::format_to(o, "# Conventional biaxial compression (thesis 3.7, Figs. 3.16-3.20, Tables 3.4-3.5)\n\n");
-  fmt::format_to(o,
-                 "Generated by `dem2d reproduce biaxial --size {} --jobs {}` at commit `{}`{} on {}. "
-                 "Run time **{}** of wall time on {} thread(s) (each test on one thread; the sample "
-                 "preparation {}). Every number and figure below comes from this run.\n\n",
-                 R.options.size, R.options.jobs, R.commit,
-                 R.commit.size() > 6 && R.commit.substr(R.commit.size() - 6) == "+dirty"
-                     ? " (the engine or study sources had changes not yet committed)"
-                     : "",
-                 date, fmt_time(R.wall_s), R.threads,
+  (void)wall_s;  // the layer's header gives the study's run time
+  fmt::format_to(o, "The sample preparation {}.\n\n",
                  R.sample_reused ? fmt::format("was reused from `sample.h5`, where it took {}", fmt_time(R.prep_wall_s))
                                  : fmt::format("took {}", fmt_time(R.prep_wall_s)));
-
   // ---- set-up
   fmt::format_to(o, "## Set-up\n\n### Sample (Fig. 3.16)\n\n");
   fmt::format_to(o,
@@ -447,7 +393,7 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
   fmt::format_to(o, "\n");
 
   // ---- checks
-  fmt::format_to(o, "## Checks\n\n");
+  fmt::format_to(o, "### Checks of the method\n\n");
   auto check_rows = [&](const std::string& role, const char* what) {
     for (const auto& c : R.summaries) {
       if (c.role != role) continue;
@@ -482,10 +428,7 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
                    "interval-mean values), and sigma_3 stays within {:.2f} % of its target.\n\n",
                    mids->name, 100 * mids->lw_vs_wall_q, 100 * mids->sigma3_max_dev);
   fmt::format_to(o, "![Love-Weber against wall stresses](check_lw_stress.png)\n\n");
-  fmt::format_to(o, "Qualitative shape of a dense sand (asserted by `--size smoke`, which exits non-zero if one fails):\n\n");
-  for (const auto& c : R.checks)
-    if (c.asserted) fmt::format_to(o, "- {} **{}**: {}\n", c.pass ? "pass" : "FAIL", c.name, c.detail);
-  fmt::format_to(o, "\n");
+  fmt::format_to(o, "The qualitative shape of a dense sand is asserted by `--size smoke` (the checks below).\n\n");
   // the readings the thesis leaves open, and the sensitivities
   {
     const TestSummary* ref = nullptr;
@@ -708,12 +651,35 @@ void write_report_md(const StudyResult& R, const std::string& path, const std::m
                             "fit's standard error says.",
                    std::max({mains[0]->inertial_number, mains[1]->inertial_number, mains[2]->inertial_number}));
   }
-  plot::write_file(path, fmt::to_string(b));
+  // The sections: the study layer writes the title line, the header, the metric table, the
+  // checks and the index around them (validation/study/report_writer.hpp).
+  const std::string md = fmt::to_string(b);
+  auto between = [&](const std::string& from, const std::string& to) {
+    const std::size_t a = md.find(from);
+    if (a == std::string::npos) return std::string();
+    const std::size_t s0 = a + from.size();
+    const std::size_t e = to.empty() ? md.size() : md.find(to, s0);
+    return md.substr(s0, e == std::string::npos ? std::string::npos : e - s0);
+  };
+  study::Text t;
+  t.title = "# Conventional biaxial compression (thesis 3.7, Figs. 3.16-3.20, Tables 3.4-3.5)";
+  t.setup = md.substr(0, md.find("## Set-up\n\n")) + between("## Set-up\n\n", "## Results\n\n");
+  t.results = between("## Results\n\n", "## Discussion\n\n");
+  t.discussion = between("## Discussion\n\n", "");
+  t.regenerate = fmt::format(
+      "The HDF5 files (`biaxial.h5`: every recorded row of every test and the grain snapshots; `sample.h5`: the "
+      "prepared sample{}) are written beside this report but not kept in the repository (several MB each). "
+      "`dem2d reproduce biaxial --size {} --jobs 2` regenerates them with everything else; add `--reuse-sample` "
+      "to start from an existing `sample.h5` of the same recipe. The PDF twins of the two rotation pictures (a few MB "
+      "each) are not kept either: `gnuplot fig_3_18_rotation_end.gp` in this folder redraws them from the `.dat` "
+      "beside them.\n",
+      R.has_separate_eps_sample ? "; `sample_eps_check.h5`: the smoke sample of the time-step check" : "", R.options.size);
+  return t;
 }
 
 }  // namespace
 
-void write_report(const StudyResult& R) {
+study::Text write_report(const StudyResult& R, double wall_s) {
   namespace fs = std::filesystem;
   const std::string dir = R.options.out;
   fs::create_directories(dir);
@@ -839,9 +805,8 @@ void write_report(const StudyResult& R) {
   }
   plot::set_vector_format(saved);
 
-  write_h5(R, dir + "/biaxial.h5");
-  write_summary_json(R, dir + "/summary.json");
-  write_report_md(R, dir + "/report.md", clips);
+  write_h5(R, dir + "/biaxial.h5", study::source_commit(), wall_s);
+  return write_report_md(R, wall_s, clips);
 }
 
 }  // namespace dem2d::biaxial

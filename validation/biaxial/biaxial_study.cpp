@@ -2,6 +2,10 @@
 
 #include "measure/stress_tensor.hpp"
 #include "sample/sample_file.hpp"
+#include "validation/study/job_pool.hpp"
+#include "validation/study/progress.hpp"
+#include "validation/study/report_writer.hpp"
+#include "validation/study/sample_cache.hpp"
 
 #include <fmt/format.h>
 #include <gsl/gsl_fit.h>
@@ -223,70 +227,16 @@ struct Job {
   double cost;  // relative, to start the longest first
 };
 
-std::mutex print_mutex;
-void say(const StudyOptions& o, const std::string& msg) {
-  if (!o.progress) return;
-  std::lock_guard<std::mutex> lock(print_mutex);
-  fmt::print(stderr, "{}\n", msg);
-  std::fflush(stderr);
-}
-
-std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const StudyOptions& o) {
-  std::vector<TestResult> out(jobs.size());
-  std::vector<std::exception_ptr> errors(jobs.size());
-  std::vector<std::size_t> order(jobs.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    // Each test on one thread: the tests are independent, so --jobs N runs N at once and
-    // every test gives the same bits whatever N is.
-    omp_set_num_threads(1);
-    while (true) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= order.size()) return;
-      const Job& j = jobs[order[k]];
-      try {
-        say(o, fmt::format("biaxial: start {} ({}, {} grains)", j.spec.name, j.role, j.sample->grains.size()));
-        out[order[k]] = run_test(*j.sample, j.spec, [&](const std::string& m) { say(o, "  " + m); });
-        const TestResult& r = out[order[k]];
-        say(o, fmt::format("biaxial: done {} ({}): {} + {} steps, {:.1f} s", j.spec.name, j.role,
-                           r.consolidation.steps, r.shear_steps, r.wall_s));
-      } catch (...) {
-        errors[order[k]] = std::current_exception();
-      }
-    }
-  };
-  const int n = std::max(1, std::min<int>(o.jobs, int(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  return out;
-}
-
-sample::Prepared get_sample(const sample::Recipe& rc, const std::string& path, const StudyOptions& o,
-                            bool& reused, double& wall_s) {
-  namespace fs = std::filesystem;
-  reused = false;
-  if (o.reuse_sample && fs::exists(path)) {
-    sample::Prepared p = sample::load_sample(path);
-    if (sample::same_recipe(p.recipe, rc)) {
-      reused = true;
-      wall_s = p.wall_s;
-      say(o, fmt::format("biaxial: reusing the sample in {} ({} grains)", path, p.grains.size()));
-      return p;
-    }
-    say(o, fmt::format("biaxial: {} holds another recipe; preparing a new sample", path));
-  }
-  say(o, fmt::format("biaxial: preparing a {:.0f} x {:.0f} mm sample at {:.0f} kPa", rc.width * 1e3,
-                     rc.height * 1e3, rc.pressure / 1e3));
-  sample::Prepared p = sample::compress_isotropic(rc, o.progress);
-  wall_s = p.wall_s;
-  sample::save_sample(path, p);
-  return p;
+std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const Options& o) {
+  return study::run_pool<TestResult>(
+      jobs, o.jobs, [](const Job& j) { return j.cost; },
+      [&](const Job& j) {
+        study::say(o, fmt::format("biaxial: start {} ({}, {} grains)", j.spec.name, j.role, j.sample->grains.size()));
+        TestResult r = run_test(*j.sample, j.spec, [&](const std::string& m) { study::say(o, "  " + m); });
+        study::say(o, fmt::format("biaxial: done {} ({}): {} + {} steps, {:.1f} s", j.spec.name, j.role,
+                                  r.consolidation.steps, r.shear_steps, r.wall_s));
+        return r;
+      });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -349,6 +299,32 @@ std::vector<Check> evaluate_checks(const StudyResult& r) {
   cs.push_back({"cohesion_near_zero", std::abs(r.peak.c) <= c_max,
                 fmt::format("c = {:.2f} kPa (need |c| <= {:.1f} kPa)", r.peak.c / 1e3, c_max / 1e3)});
   return cs;
+}
+
+// The thesis's figures and tables this study draws, for the index (reports/README.md).
+// Tolerances: 10 % on a stress, 2 deg on a friction angle (about the spread of the thesis's
+// own readings: 29.86 in the text, 30 in Table 3.5, 30.57 from Table 3.4 at 100 kPa).
+std::vector<study::Item> index_items(const StudyResult& r) {
+  std::vector<study::Item> it;
+  std::vector<std::string> shape;
+  for (const auto& c : r.checks)
+    if (c.name.rfind("contraction_then_dilation_", 0) == 0 || c.name.rfind("peak_above_residual_", 0) == 0)
+      shape.push_back(c.name);
+  it.push_back(study::shape_item(r.checks, "Fig 3.16", "fig_3_16_gsd.png", {},
+                                 fmt::format("Voivret sizes, KS distance {:.4f}", r.sample.ks_distance)));
+  it.push_back(study::shape_item(r.checks, "Fig 3.17", "report.md", {}, "a diagram: our set-up is in report.md"));
+  it.push_back(study::shape_item(r.checks, "Fig 3.18", "fig_3_18_rotation_end.png", {}, "grain rotations at the end"));
+  it.push_back(study::numeric_item(r.metrics, "Fig 3.19", "fig_3_19_q_axial.png", "q_peak_s3_100kPa", 0.10, true));
+  {
+    study::Item v = study::numeric_item(r.metrics, "Fig 3.20", "fig_3_20_volumetric_axial.png", "phi_peak", 2.0, false);
+    const study::Item s = study::shape_item(r.checks, "Fig 3.20", "", shape);
+    if (s.status != "reproduced") v.status = "differs";
+    v.note += s.status == "reproduced" ? "; peak then softening, contraction then dilation" : "; " + s.note;
+    it.push_back(v);
+  }
+  it.push_back(study::numeric_item(r.metrics, "Table 3.4", "report.md", "sigma1_peak_s3_100kPa", 0.10, true));
+  it.push_back(study::numeric_item(r.metrics, "Table 3.5", "report.md", "phi_peak", 2.0, false));
+  return it;
 }
 
 std::vector<Metric> make_metrics(const StudyResult& r) {
@@ -436,45 +412,19 @@ std::vector<Metric> make_metrics(const StudyResult& r) {
   return m;
 }
 
-// The commit the run's source tree is at, read at run time (the compile-time DEM2D_GIT_COMMIT
-// is the one CMake saw when it configured, which may be older), with "+dirty" when the engine
-// or study sources differ from it. Falls back to the compile-time value without git.
-std::string run_output(const std::string& cmd) {
-  std::string out;
-  if (FILE* f = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, f)) out += buf;
-    if (pclose(f) != 0) return "";
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
-
-std::string now_commit() {
-  const std::string src = DEM2D_SOURCE_DIR;
-  const std::string head = run_output("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
-  if (head.empty()) return DEM2D_GIT_COMMIT;
-  const std::string dirty = run_output("git -C '" + src +
-                                       "' status --porcelain -- src validation verification CMakeLists.txt 2>/dev/null");
-  return dirty.empty() ? head : head + "+dirty";
-}
-
 }  // namespace
 
-int run_study(const StudyOptions& opt) {
-  namespace fs = std::filesystem;
-  if (opt.size != "smoke" && opt.size != "full")
-    throw InputError(fmt::format("reproduce biaxial: --size {}; expected smoke or full", opt.size));
-  if (opt.jobs < 1) throw InputError(fmt::format("reproduce biaxial: --jobs {}; expected >= 1", opt.jobs));
-  if (opt.out.empty()) throw InputError("reproduce biaxial: no output folder given");
+study::Study study() {
+  return {"biaxial", "conventional biaxial compression at sigma_3 = 50, 100, 150 kPa, Mohr-Coulomb envelopes",
+          "3.7, Figs 3.16-3.20, Tables 3.4-3.5, phi_c of Table 5.3", run, nullptr};
+}
+
+study::Report run(const Options& opt) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  fs::create_directories(opt.out);
 
   StudyResult R;
   R.options = opt;
-  R.commit = now_commit();
-  R.threads = opt.jobs;
   const Plan plan = plan_for(opt.size);
   R.residual_window = plan.residual_window;
 
@@ -482,12 +432,18 @@ int run_study(const StudyOptions& opt) {
   // little on free cores and lose up to 16x when another process holds a core
   // (cli/threads_option.hpp); the sample is the same bits on any thread count.
   omp_set_num_threads(1);
-  R.sample = get_sample(plan.recipe, opt.out + "/sample.h5", opt, R.sample_reused, R.prep_wall_s);
+  {
+    study::SampleUse u = study::prepared_sample(plan.recipe, opt.out + "/sample.h5", opt, "biaxial");
+    R.sample = std::move(u.sample);
+    R.sample_reused = u.reused;
+    R.prep_wall_s = u.wall_s;
+  }
   const bool full = opt.size == "full";
   const Plan smoke_plan = plan_for("smoke");
   if (full) {
-    bool reused = false;
-    R.smoke_sample = get_sample(smoke_plan.recipe, opt.out + "/sample_eps_check.h5", opt, reused, R.smoke_prep_wall_s);
+    study::SampleUse u = study::prepared_sample(smoke_plan.recipe, opt.out + "/sample_eps_check.h5", opt, "biaxial");
+    R.smoke_sample = std::move(u.sample);
+    R.smoke_prep_wall_s = u.wall_s;
     R.has_separate_eps_sample = true;
   }
 
@@ -568,21 +524,17 @@ int run_study(const StudyOptions& opt) {
   R.phi_peak_c0 = fit_phi_cohesionless_deg(pk);
   R.phi_res_c0 = fit_phi_cohesionless_deg(rs);
   R.checks = evaluate_checks(R);
-  R.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   R.metrics = make_metrics(R);
-  write_report(R);
-
-  bool ok = true;
-  for (const auto& c : R.checks) {
-    if (!c.pass && c.asserted) ok = false;
-    say(opt, fmt::format("{} {}: {}", c.pass ? "ok  " : "FAIL", c.name, c.detail));
-  }
-  say(opt, fmt::format("biaxial: phi_peak = {:.2f} deg (thesis {}), c = {:.2f} kPa, phi_c = {:.2f} deg (thesis {}); "
-                       "report in {} ({:.0f} s)",
-                       R.peak.phi_deg, thesis_phi_peak, R.peak.c / 1e3, R.residual.phi_deg, thesis_phi_c, opt.out,
-                       R.wall_s));
-  if (!ok && opt.size == "smoke") return 1;
-  return 0;
+  study::Report rep;
+  rep.grains = R.sample.grains.size();
+  rep.metrics = R.metrics;
+  rep.checks = R.checks;
+  rep.items = index_items(R);
+  // the figures and the words; the layer adds the header, the tables and the checks
+  rep.text = write_report(R, std::chrono::duration<double>(clock::now() - t0).count());
+  study::say(opt, fmt::format("biaxial: phi_peak = {:.2f} deg (thesis {}), c = {:.2f} kPa, phi_c = {:.2f} deg (thesis {})",
+                              R.peak.phi_deg, thesis_phi_peak, R.peak.c / 1e3, R.residual.phi_deg, thesis_phi_c));
+  return rep;
 }
 
 }  // namespace dem2d::biaxial

@@ -4,11 +4,12 @@
 // step on the smoke sample, Mohr-Coulomb envelopes at peak and at the residual state, and
 // the report (figures, data, summary.json, report.md) written from that run only.
 //
-//   dem2d reproduce biaxial [--size smoke|full] [--jobs N] [--out DIR]
+//   dem2d reproduce biaxial [--size smoke|full] [--jobs N] [--out DIR] [--reuse-sample]
 #pragma once
 #include "sample/isotropic_compression.hpp"
 #include "validation/biaxial/biaxial_test.hpp"
 #include "validation/biaxial/mohr_fit.hpp"
+#include "validation/study/study.hpp"
 
 #include <string>
 #include <vector>
@@ -25,13 +26,9 @@ inline constexpr double phi_c = 20.0;      // Table 5.3, CBCT critical state [de
 inline constexpr double min_grains = 4000; // 3.7: "greater than 4000 particles"
 }  // namespace thesis
 
-struct StudyOptions {
-  std::string size = "smoke";  // smoke: a few hundred grains (CI); full: the thesis's 6 x 12 cm
-  int jobs = 1;                // tests run at once (threads, each test single-threaded)
-  std::string out;             // report folder
-  bool reuse_sample = false;   // load <out>/sample.h5 if it holds this size's recipe
-  bool progress = true;        // status lines on stderr
-};
+using study::Check;
+using study::Metric;
+using study::Options;
 
 // What one test gave, reduced to the numbers the report and the assertions use.
 struct TestSummary {
@@ -55,27 +52,8 @@ struct TestSummary {
   double sigma1_peak_initial = 0, sigma3_peak_initial = 0, phi_mob_peak_initial = 0;
 };
 
-// Numbers for one row of the comparison table / summary.json ("thesis" NaN: not given).
-struct Metric {
-  std::string name;
-  double value;
-  double thesis;
-  std::string unit;
-  std::string note;
-};
-
-struct Check {
-  std::string name;
-  bool pass;
-  std::string detail;
-  bool asserted = true;  // false: reported only (not one of the smoke assertions)
-};
-
 struct StudyResult {
-  StudyOptions options;
-  std::string commit;
-  double wall_s = 0;
-  int threads = 1;
+  Options options;
   sample::Prepared sample;               // the study's sample
   sample::Prepared smoke_sample;         // full size: the smoke sample of the time-step check
   bool has_separate_eps_sample = false;
@@ -96,11 +74,15 @@ struct StudyResult {
 // Reduces a test to its summary (peak, residual window, volumetric response).
 TestSummary summarise(const TestResult& t, const std::string& role, double residual_window);
 
-// Runs everything and writes the report; returns 0, or 1 when --size smoke and the
-// qualitative assertions fail (the report is written either way).
-int run_study(const StudyOptions& opt);
+// The study (validation/study/study.hpp): its runs, reductions and figures.
+study::Study study();
 
-// Writes figures, HDF5 data, summary.json and report.md into r.options.out.
-void write_report(const StudyResult& r);
+// Runs the sample preparations and every test, reduces them, draws the figures and returns
+// the report (the study layer writes summary.json, report.md and the index rows from it).
+study::Report run(const Options& opt);
+
+// Draws the figures and writes the data tables into r.options.out; returns the study's words
+// for report.md.
+study::Text write_report(const StudyResult& r, double wall_s);
 
 }  // namespace dem2d::biaxial

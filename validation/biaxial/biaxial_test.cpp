@@ -8,6 +8,8 @@
 #include "world/build_world.hpp"
 #include "world/model_dispatch.hpp"
 #include "world/step.hpp"
+#include "sample/equilibrium_stage.hpp"
+#include "validation/study/stage_run.hpp"
 
 #include <fmt/format.h>
 
@@ -67,12 +69,6 @@ struct BoxGeom {
 
 BoxGeom box_of(const std::vector<Wall>& w) {
   return {w[wall_left].a.x(), w[wall_right].a.x(), w[wall_bottom].a.y(), w[wall_top].a.y()};
-}
-
-// Compressive stress on wall k as its servo measures it: the grains' push against the wall's
-// inward direction over the loaded length.
-double wall_stress(const Wall& w, const std::vector<Wall>& all) {
-  return -w.force.dot(w.servo.direction) / servo_loaded_length(w, all);
 }
 
 // A servo wall at sigma_3 (the alpha is set once dt is known, below).
@@ -167,10 +163,11 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   s.time_step.eps = spec.eps;
   s.max_overlap_fraction = 0.5;
 
-  BuildReport br;
-  World w = build_world(s, &br);
+  s.stages = {StageSpec{"consolidation", {}, {}}, StageSpec{"shearing", {}, {}}};  // both end by their hooks
+  Simulation sim = study::in_memory_simulation(std::move(s));
+  World& w = sim.world();
   res.dt = w.dt;
-  res.dt_critical = br.time_step.dt_critical;
+  res.dt_critical = sim.build_report().time_step.dt_critical;
   // Servo gain that stays stable with the contact dashpots (sample::servo_gain).
   const double alpha = sample::servo_gain(spec.wall_contact, w.dt);
   for (auto& wl : w.walls) wl.servo.alpha = alpha;
@@ -183,173 +180,150 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
     last_print = now;
     progress(msg);
   };
-  auto check_flags = [&](const StepFlags& f, const char* phase) {
-    if (f.overlap_too_large || f.not_finite)
-      throw InstabilityError(fmt::format("biaxial test '{}' ({}): unstable at step {} (t = {:.6g} s): {}; lower eps "
-                                         "(now {}) or the strain rate (now {} 1/s)",
-                                         spec.name, phase, w.step, w.t,
-                                         f.not_finite ? "a position is not finite" : "an overlap above half a radius",
-                                         spec.eps, spec.strain_rate),
-                             w.step, -1);
-  };
 
-  with_model(w, [&](auto model) {
-    using S = Stepper<decltype(model)>;
+  // --- 1. consolidation to sigma_3 with friction on (the sample was compressed with mu = 0)
+  sample::EquilibriumCriterion crit;
+  crit.stress_tolerance = spec.stress_tolerance;
+  crit.unbalanced_tolerance = spec.unbalanced_tolerance;
+  crit.check_every = check_every;
+  crit.max_time = spec.max_consolidation_time;
+  crit.label = fmt::format("biaxial test '{}' at sigma_3 = {} kPa", spec.name, spec.sigma3 / 1e3);
+  crit.hint = "raise max_consolidation_time or loosen the tolerances";
+  auto eq = std::make_shared<sample::EquilibriumState>();
+  StageHooks consolidate = sample::equilibrium_stage(crit, eq, [&](const World& ww, const sample::EquilibriumState& e) {
+    say(fmt::format("{}: consolidating, t = {:.4f} s, walls {:.1f}/{:.1f}/{:.1f}/{:.1f} kPa, unbalanced {:.2e}",
+                    spec.name, ww.t, e.stress[0] / 1e3, e.stress[1] / 1e3, e.stress[2] / 1e3, e.stress[3] / 1e3,
+                    e.unbalanced));
+  });
 
-    // --- 1. consolidation to sigma_3 with friction on (the sample was compressed with mu = 0)
-    bool settled = false;
-    double last_unb = std::numeric_limits<double>::infinity();
-    double last_sig[4] = {0, 0, 0, 0};
-    while (!settled) {
-      const bool due = w.step % check_every == 0;
-      const StepFlags f = S::step(w, [&](const World& ww) {
-        bool ok = true;
-        for (int k = 0; k < 4; ++k) {
-          last_sig[k] = wall_stress(ww.walls[k], ww.walls);
-          ok = ok && std::abs(last_sig[k] - spec.sigma3) <= spec.stress_tolerance * spec.sigma3;
-        }
-        if (!ok) { last_unb = std::numeric_limits<double>::infinity(); return; }
-        last_unb = measure::unbalanced_force_ratio_loaded(ww.g, ww.contact_records(true));
-        if (last_unb < spec.unbalanced_tolerance) settled = true;
-      }, due);
-      check_flags(f, "consolidation");
-      if (!settled && w.t >= spec.max_consolidation_time)
-        throw InputError(fmt::format(
-            "biaxial test '{}': no equilibrium at sigma_3 = {} kPa after max_consolidation_time = {} s: unbalanced "
-            "force ratio {:.3g} (tolerance {}), wall stresses {:.4g}/{:.4g}/{:.4g}/{:.4g} kPa",
-            spec.name, spec.sigma3 / 1e3, spec.max_consolidation_time, last_unb, spec.unbalanced_tolerance,
-            last_sig[0] / 1e3, last_sig[1] / 1e3, last_sig[2] / 1e3, last_sig[3] / 1e3));
-      say(fmt::format("{}: consolidating, t = {:.4f} s, walls {:.1f}/{:.1f}/{:.1f}/{:.1f} kPa, unbalanced {:.2e}",
-                      spec.name, w.t, last_sig[0] / 1e3, last_sig[1] / 1e3, last_sig[2] / 1e3,
-                      last_sig[3] / 1e3, last_unb));
-    }
-    {
-      Consolidation& c = res.consolidation;
-      c.sim_time = w.t;
-      c.steps = w.step;
-      c.unbalanced = last_unb;
-      for (int k = 0; k < 4; ++k) c.sigma_walls[k] = last_sig[k];
-      const BoxGeom b = box_of(w.walls);
-      c.width = b.w();
-      c.height = b.h();
-      c.porosity = measure::porosity(w.g, {b.xl, b.xr, b.yb, b.yt});
-      c.coordination = measure::coordination(w.contact_records(false), w.n_grains()).z;
-    }
-
-    // --- 2. shearing: platens at +-v/2, lateral walls keep sigma_3
-    const BoxGeom bs = box_of(w.walls);
-    const double H0 = bs.h(), W0 = bs.w(), A0 = H0 * W0;
+  // --- 2. shearing: platens at +-v/2, lateral walls keep sigma_3
+  double H0 = 0, W0 = 0, A0 = 0, t_start = 0;
+  long long step_start = 0, per_row = 1, per_snap = 0;
+  double acc_s1 = 0, acc_s3 = 0;
+  long long acc_n = 0;
+  double q_best = -std::numeric_limits<double>::infinity();
+  bool done = false;
+  StageHooks shear;
+  shear.on_start = [&](World& ww) {
+    Consolidation& c = res.consolidation;
+    c.sim_time = ww.t;
+    c.steps = ww.step;
+    c.unbalanced = eq->unbalanced;
+    for (int k = 0; k < 4; ++k) c.sigma_walls[k] = eq->stress[std::size_t(k)];
+    const BoxGeom bs = box_of(ww.walls);
+    c.width = bs.w();
+    c.height = bs.h();
+    c.porosity = measure::porosity(ww.g, {bs.xl, bs.xr, bs.yb, bs.yt});
+    c.coordination = measure::coordination(ww.contact_records(false), ww.n_grains()).z;
+    H0 = bs.h();
+    W0 = bs.w();
+    A0 = H0 * W0;
     const double v = spec.strain_rate * H0;
-    w.walls[wall_bottom].motion = WallMotionKind::translate;
-    w.walls[wall_bottom].pieces = {VelocityPiece{0.0, Vec2(0.0, 0.5 * v)}};
-    w.walls[wall_top].motion = WallMotionKind::translate;
-    w.walls[wall_top].pieces = {VelocityPiece{0.0, Vec2(0.0, -0.5 * v)}};
+    ww.walls[wall_bottom].motion = WallMotionKind::translate;
+    ww.walls[wall_bottom].pieces = {VelocityPiece{0.0, Vec2(0.0, 0.5 * v)}};
+    ww.walls[wall_top].motion = WallMotionKind::translate;
+    ww.walls[wall_top].pieces = {VelocityPiece{0.0, Vec2(0.0, -0.5 * v)}};
     // The lateral walls need about eps_dot W0 / 2 (more while the sample dilates); the cap
     // only bounds them if they lose their contacts.
-    for (int k : {wall_left, wall_right}) w.walls[k].servo.max_speed = v;
-    std::fill(w.g.rot_accum.begin(), w.g.rot_accum.end(), 0.0);  // Fig. 3.18: rotation during shear
-
-    const double t_start = w.t;
-    const long long step_start = w.step;
-    const long long per_row =
-        std::max(1LL, (long long)std::llround(spec.record_every / (spec.strain_rate * w.dt)));
-    const long long per_snap =
-        spec.snapshot_every > 0 ? std::max(1LL, (long long)std::llround(spec.snapshot_every / spec.strain_rate / w.dt))
-                                : 0;
-    double acc_s1 = 0, acc_s3 = 0;
-    long long acc_n = 0;
-    double q_best = -std::numeric_limits<double>::infinity();
-    bool done = false;
-    while (!done) {
-      const StepFlags f = S::step(w, [&](const World& ww) {
-        const BoxGeom b = box_of(ww.walls);
-        const auto& wl = ww.walls;
-        // loads the grains put on the walls: top pushed up (+y), bottom down, right +x, left -x
-        acc_s1 += 0.5 * (wl[wall_top].force.y() - wl[wall_bottom].force.y()) / b.w();
-        acc_s3 += 0.5 * (wl[wall_right].force.x() - wl[wall_left].force.x()) / b.h();
-        ++acc_n;
-        const long long k = ww.step - step_start;
-        if (k == 0 || k % per_row != 0) {
-          if (per_snap && k > 0 && k % per_snap == 0)
-            res.extra.push_back(take_snapshot(ww, (H0 - b.h()) / H0, std::nan("")));
-          return;
-        }
-        Row r{};
-        r.t = ww.t - t_start;
-        r.eps_a = (H0 - b.h()) / H0;
-        r.eps_v = (b.h() * b.w() - A0) / A0;
-        r.eps_l = (b.w() - W0) / W0;
-        r.sigma1 = acc_s1 / double(acc_n);
-        r.sigma3 = acc_s3 / double(acc_n);
-        acc_s1 = acc_s3 = 0;
-        acc_n = 0;
-        r.q = r.sigma1 - r.sigma3;
-        r.p = 0.5 * (r.sigma1 + r.sigma3);
-        const std::vector<ContactRecord> cs = ww.contact_records(true);
-        const measure::Box box{b.xl, b.xr, b.yb, b.yt};
-        // rolling torques make the average stress non-symmetric: take its symmetric part
-        const measure::StressInvariants inv =
-            measure::invariants(measure::average_stress(cs, box.area(), true, true));
-        r.lw_s1 = inv.s1;
-        r.lw_s2 = inv.s2;
-        r.lw_angle = inv.angle_deg;
-        r.porosity = measure::porosity(ww.g, box);
-        std::size_t nc = 0, ns = 0;
-        double ov = 0, lev = 0;
-        for (const auto& c : cs)
-          if (!c.is_wall()) {
-            ++nc;
-            ns += c.slipping;
-            const double ri = ww.g.r[std::size_t(c.i)], rj = ww.g.r[std::size_t(c.j)];
-            const double rh = 2.0 * ri * rj / (ri + rj);  // the lever radius of eq. 4.6 (contact law)
-            ov += c.delta / rh;
-            lev += shifted_normal_lever(spec.grain_contact.rolling.psi, rh, c.delta) / rh;
-          }
-        {
-          const std::vector<double> mob = rolling_mobilisation(ww, cs, spec.grain_contact.rolling.psi);
-          std::size_t at = 0;
-          for (double m : mob) at += m >= 0.999;
-          r.rolling_mob_median = median_of(mob);
-          r.rolling_at_cap = mob.empty() ? 0.0 : double(at) / double(mob.size());
-          std::vector<double> fr;
-          for (const auto& c : cs)
-            if (!c.is_wall() && c.fn > 0) fr.push_back(std::fabs(c.ft) / (spec.grain_contact.tangential.mu_s * c.fn));
-          r.friction_mob_median = median_of(fr);
-        }
-        r.overlap_ratio = nc ? ov / double(nc) : 0.0;
-        r.rolling_lever = nc ? lev / double(nc) : 0.0;
-        r.coordination = 2.0 * double(nc) / double(ww.n_grains());
-        r.sliding_fraction = nc ? double(ns) / double(nc) : 0.0;
-        r.inertial_number = r.sigma3 > 0 ? spec.strain_rate * res.d_mean * std::sqrt(rc.density / r.sigma3)
-                                         : std::nan("");
-        r.kinetic_energy = ww.kinetic_energy();
-        r.rotational_energy = 0;
-        for (std::size_t i = 0; i < ww.n_grains(); ++i) {
-          // spin at the integer step, as World::kinetic_energy takes it
-          const double om = ww.g.omega[i] + 0.5 * ww.dt * ww.g.torque[i] * ww.g.inv_i[i];
-          r.rotational_energy += 0.5 * ww.g.inertia[i] * om * om;
-        }
-        res.rows.push_back(r);
-        if (r.q > q_best) {
-          q_best = r.q;
-          res.peak = take_snapshot(ww, r.eps_a, r.q);
-        }
-        if (per_snap && k % per_snap == 0) res.extra.push_back(take_snapshot(ww, r.eps_a, r.q));
-        if (r.eps_a >= spec.max_axial_strain) {
-          done = true;
-          res.end = take_snapshot(ww, r.eps_a, r.q);
-        }
-      });
-      check_flags(f, "shearing");
-      if (!res.rows.empty()) {
-        const Row& r = res.rows.back();
-        say(fmt::format("{}: eps_a = {:.4f}, q = {:.1f} kPa, sigma3 = {:.1f} kPa, eps_v = {:+.4f}, {:.0f} steps/s",
-                        spec.name, r.eps_a, r.q / 1e3, r.sigma3 / 1e3, r.eps_v,
-                        double(w.step) / std::chrono::duration<double>(clock::now() - t0).count()));
-      }
+    for (int k : {wall_left, wall_right}) ww.walls[k].servo.max_speed = v;
+    std::fill(ww.g.rot_accum.begin(), ww.g.rot_accum.end(), 0.0);  // Fig. 3.18: rotation during shear
+    t_start = ww.t;
+    step_start = ww.step;
+    per_row = std::max(1LL, (long long)std::llround(spec.record_every / (spec.strain_rate * ww.dt)));
+    per_snap = spec.snapshot_every > 0
+                   ? std::max(1LL, (long long)std::llround(spec.snapshot_every / spec.strain_rate / ww.dt))
+                   : 0;
+  };
+  shear.observe = [&](const World& ww) {
+    const BoxGeom b = box_of(ww.walls);
+    const auto& wl = ww.walls;
+    // loads the grains put on the walls: top pushed up (+y), bottom down, right +x, left -x
+    acc_s1 += 0.5 * (wl[wall_top].force.y() - wl[wall_bottom].force.y()) / b.w();
+    acc_s3 += 0.5 * (wl[wall_right].force.x() - wl[wall_left].force.x()) / b.h();
+    ++acc_n;
+    const long long k = ww.step - step_start;
+    if (k == 0 || k % per_row != 0) {
+      if (per_snap && k > 0 && k % per_snap == 0)
+        res.extra.push_back(take_snapshot(ww, (H0 - b.h()) / H0, std::nan("")));
+      return;
     }
-    res.shear_steps = w.step - step_start;
-  });
+    Row r{};
+    r.t = ww.t - t_start;
+    r.eps_a = (H0 - b.h()) / H0;
+    r.eps_v = (b.h() * b.w() - A0) / A0;
+    r.eps_l = (b.w() - W0) / W0;
+    r.sigma1 = acc_s1 / double(acc_n);
+    r.sigma3 = acc_s3 / double(acc_n);
+    acc_s1 = acc_s3 = 0;
+    acc_n = 0;
+    r.q = r.sigma1 - r.sigma3;
+    r.p = 0.5 * (r.sigma1 + r.sigma3);
+    const std::vector<ContactRecord> cs = ww.contact_records(true);
+    const measure::Box box{b.xl, b.xr, b.yb, b.yt};
+    // rolling torques make the average stress non-symmetric: take its symmetric part
+    const measure::StressInvariants inv =
+        measure::invariants(measure::average_stress(cs, box.area(), true, true));
+    r.lw_s1 = inv.s1;
+    r.lw_s2 = inv.s2;
+    r.lw_angle = inv.angle_deg;
+    r.porosity = measure::porosity(ww.g, box);
+    std::size_t nc = 0, ns = 0;
+    double ov = 0, lev = 0;
+    for (const auto& c : cs)
+      if (!c.is_wall()) {
+        ++nc;
+        ns += c.slipping;
+        const double ri = ww.g.r[std::size_t(c.i)], rj = ww.g.r[std::size_t(c.j)];
+        const double rh = 2.0 * ri * rj / (ri + rj);  // the lever radius of eq. 4.6 (contact law)
+        ov += c.delta / rh;
+        lev += shifted_normal_lever(spec.grain_contact.rolling.psi, rh, c.delta) / rh;
+      }
+    {
+      const std::vector<double> mob = rolling_mobilisation(ww, cs, spec.grain_contact.rolling.psi);
+      std::size_t at = 0;
+      for (double m : mob) at += m >= 0.999;
+      r.rolling_mob_median = median_of(mob);
+      r.rolling_at_cap = mob.empty() ? 0.0 : double(at) / double(mob.size());
+      std::vector<double> fr;
+      for (const auto& c : cs)
+        if (!c.is_wall() && c.fn > 0) fr.push_back(std::fabs(c.ft) / (spec.grain_contact.tangential.mu_s * c.fn));
+      r.friction_mob_median = median_of(fr);
+    }
+    r.overlap_ratio = nc ? ov / double(nc) : 0.0;
+    r.rolling_lever = nc ? lev / double(nc) : 0.0;
+    r.coordination = 2.0 * double(nc) / double(ww.n_grains());
+    r.sliding_fraction = nc ? double(ns) / double(nc) : 0.0;
+    r.inertial_number = r.sigma3 > 0 ? spec.strain_rate * res.d_mean * std::sqrt(rc.density / r.sigma3)
+                                     : std::nan("");
+    r.kinetic_energy = ww.kinetic_energy();
+    r.rotational_energy = 0;
+    for (std::size_t i = 0; i < ww.n_grains(); ++i) {
+      // spin at the integer step, as World::kinetic_energy takes it
+      const double om = ww.g.omega[i] + 0.5 * ww.dt * ww.g.torque[i] * ww.g.inv_i[i];
+      r.rotational_energy += 0.5 * ww.g.inertia[i] * om * om;
+    }
+    res.rows.push_back(r);
+    if (r.q > q_best) {
+      q_best = r.q;
+      res.peak = take_snapshot(ww, r.eps_a, r.q);
+    }
+    if (per_snap && k % per_snap == 0) res.extra.push_back(take_snapshot(ww, r.eps_a, r.q));
+    if (r.eps_a >= spec.max_axial_strain) {
+      done = true;
+      res.end = take_snapshot(ww, r.eps_a, r.q);
+    }
+  };
+  shear.done = [&]() {
+    if (!res.rows.empty()) {
+      const Row& r = res.rows.back();
+      say(fmt::format("{}: eps_a = {:.4f}, q = {:.1f} kPa, sigma3 = {:.1f} kPa, eps_v = {:+.4f}, {:.0f} steps/s",
+                      spec.name, r.eps_a, r.q / 1e3, r.sigma3 / 1e3, r.eps_v,
+                      double(w.step) / std::chrono::duration<double>(clock::now() - t0).count()));
+    }
+    return done;
+  };
+  study::run_stages(sim, {consolidate, shear}, fmt::format("biaxial test '{}'", spec.name));
+  res.shear_steps = w.step - step_start;
   res.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   return res;
 }

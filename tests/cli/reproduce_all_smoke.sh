@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The biaxial study at smoke size (thesis 3.7): runs `dem2d reproduce biaxial --size smoke` into a
-# temporary folder and checks, from the summary.json it wrote, the qualitative shape of a
+# Every study at smoke size: `dem2d reproduce all --size smoke --jobs 2` into a temporary
+# reports folder. Checks that --list names the studies, that every study wrote its summary,
+# report and index rows, and that the index (README.md) has one row per line of
+# data/thesis_items.tsv with "not yet" exactly for the studies not registered.
+# Then the biaxial study (thesis 3.7), from the summary.json it wrote: the qualitative shape of a
 # dense sand that the program itself asserts: for every confinement a peak of q at least 10 %
 # above the residual mean, contraction (volumetric strain below -1e-4, dilation positive)
 # then net dilation at the end; the peak envelope with phi_peak in [20, 40] deg and |c| at
@@ -9,9 +12,44 @@
 set -u
 exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-"$exe" reproduce biaxial --size smoke --jobs 2 --out "$tmp/biaxial" > "$tmp/log" 2>&1
+"$exe" reproduce --list > "$tmp/list" || { echo "FAIL: reproduce --list"; exit 1; }
+cat "$tmp/list"
+for s in laws three_grains biaxial; do
+  grep -q "^$s " "$tmp/list" || { echo "FAIL: --list does not name $s"; exit 1; }
+done
+"$exe" reproduce all --size smoke --jobs 2 --out "$tmp" > "$tmp/log" 2>&1
 rc=$?
-tail -n 20 "$tmp/log"
+tail -n 30 "$tmp/log"
+python3 - "$tmp" "$src/data/thesis_items.tsv" "$tmp/list" <<'EOF'
+import json, os, sys
+out, items, listing = sys.argv[1:4]
+studies = [l.split()[0] for l in open(listing) if l.strip()]
+fails = []
+def need(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok: fails.append(what)
+for st in studies:
+    for f in ("summary.json", "report.md", "items.tsv"):
+        p = os.path.join(out, st, f)
+        need(os.path.exists(p) and os.path.getsize(p) > 0, f"{st}/{f} written")
+    s = json.load(open(os.path.join(out, st, "summary.json")))
+    need(s["study"] == st and s["size"] == "smoke", f"{st}: summary names the study and the size")
+    for key in ("grains", "wall_s", "threads", "commit", "metrics", "checks", "items"):
+        need(key in s, f"{st}: summary has {key}")
+    for it in s["items"]:
+        need(os.path.exists(os.path.join(out, st, it["file"])), f"{st}: {it['id']} -> {it['file']} exists")
+rows = [l.rstrip("\n").split("\t") for l in open(items) if l.strip() and not l.startswith("#")]
+index = open(os.path.join(out, "README.md")).read().splitlines()
+table = [l for l in index if l.startswith("| ") and not l.startswith("| thesis ")]
+need(len(table) == len(rows), f"index has {len(table)} rows for {len(rows)} thesis items")
+for r, line in zip(rows, table):
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    need(cells[0] == r[0], f"index row {r[0]} in thesis order")
+    expect_not_yet = r[2] not in studies
+    need((cells[-1] == "not yet") == expect_not_yet, f"{r[0]} ({r[2]}): status '{cells[-1]}'")
+sys.exit(1 if fails else 0)
+EOF
+[ $? -eq 0 ] || { echo "FAIL: the reports or the index"; exit 1; }
 summary="$tmp/biaxial/summary.json"
 if [ ! -s "$summary" ]; then echo "FAIL: no summary.json (exit $rc)"; exit 1; fi
 for f in report.md biaxial.h5 fig_3_16_gsd.png fig_3_19_q_axial.png fig_3_20_volumetric_axial.png \

@@ -1,0 +1,31 @@
+#include "validation/study/commit_stamp.hpp"
+
+#include <cstdio>
+
+namespace dem2d::study {
+
+namespace {
+
+std::string run_output(const std::string& cmd) {
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, f)) out += buf;
+    if (pclose(f) != 0) return "";
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+std::string source_commit() {
+  const std::string src = DEM2D_SOURCE_DIR;
+  const std::string head = run_output("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
+  if (head.empty()) return DEM2D_GIT_COMMIT;
+  const std::string dirty = run_output("git -C '" + src +
+                                       "' status --porcelain -- src validation verification CMakeLists.txt 2>/dev/null");
+  return dirty.empty() ? head : head + "+dirty";
+}
+
+}  // namespace dem2d::study

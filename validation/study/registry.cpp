@@ -1,0 +1,13 @@
+// The studies `dem2d reproduce` knows, in the thesis's order. A new study adds one line here
+// and its folder under validation/.
+#include "validation/biaxial/biaxial_study.hpp"
+#include "validation/study/study.hpp"
+
+namespace dem2d::study {
+
+const std::vector<Study>& registry() {
+  static const std::vector<Study> all = {biaxial::study()};
+  return all;
+}
+
+}  // namespace dem2d::study

@@ -1,0 +1,213 @@
+#include "validation/study/report_writer.hpp"
+
+#include "core/types.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <ctime>
+#include <fstream>
+
+namespace dem2d::study {
+
+namespace {
+
+std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
+std::string jstr(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    if (c == '\t') { o += "\\t"; continue; }
+    o += c;
+  }
+  return o + "\"";
+}
+// Tabs and newlines would break a row of items.tsv.
+std::string tsv_field(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '\t' || c == '\n') ? ' ' : c;
+  return o;
+}
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw InputError(fmt::format("cannot write '{}'", path));
+  return f;
+}
+
+}  // namespace
+
+bool Report::passed() const {
+  for (const auto& c : checks)
+    if (c.asserted && !c.pass) return false;
+  return true;
+}
+
+std::string md_number(double v, int precision) {
+  if (!std::isfinite(v)) return "-";
+  return fmt::format("{:.{}g}", v, precision);
+}
+
+const Metric* find_metric(const std::vector<Metric>& metrics, const std::string& name) {
+  for (const auto& m : metrics)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+double metric_value(const std::vector<Metric>& metrics, const std::string& name) {
+  const Metric* m = find_metric(metrics, name);
+  return m ? m->value : no_value;
+}
+
+double metric_thesis(const std::vector<Metric>& metrics, const std::string& name) {
+  const Metric* m = find_metric(metrics, name);
+  return m ? m->thesis : no_value;
+}
+
+std::string format_duration(double s) {
+  if (s < 120) return fmt::format("{:.1f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.2f} h", s / 3600);
+}
+
+Item numeric_item(const std::vector<Metric>& metrics, const std::string& id, const std::string& file,
+                  const std::string& metric, double tolerance, bool relative) {
+  Item it{id, file, metric, "differs", ""};
+  const Metric* m = find_metric(metrics, metric);
+  if (!m || !std::isfinite(m->value) || !std::isfinite(m->thesis)) {
+    it.note = fmt::format("no number for {}", metric);
+    return it;
+  }
+  const double d = m->value - m->thesis;
+  const double err = relative ? std::abs(d) / std::abs(m->thesis) : std::abs(d);
+  it.status = err <= tolerance ? "reproduced" : "differs";
+  it.note = relative ? fmt::format("{:+.1f} % (tolerance {:.0f} %)", 100 * d / std::abs(m->thesis), 100 * tolerance)
+                     : fmt::format("{:+.3g} {} (tolerance {:.3g})", d, m->unit, tolerance);
+  return it;
+}
+
+Item shape_item(const std::vector<Check>& checks, const std::string& id, const std::string& file,
+                const std::vector<std::string>& check_names, const std::string& note) {
+  Item it{id, file, "", "reproduced", note};
+  std::string failed;
+  for (const auto& n : check_names) {
+    bool found = false;
+    for (const auto& c : checks)
+      if (c.name == n) {
+        found = true;
+        if (!c.pass) failed += (failed.empty() ? "" : ", ") + n;
+      }
+    if (!found) failed += (failed.empty() ? "" : ", ") + n + " (not run)";
+  }
+  if (check_names.empty()) it.status = "drawn";  // no check: to compare by eye
+  if (!failed.empty()) {
+    it.status = "differs";
+    it.note = "fails " + failed + (note.empty() ? "" : "; " + note);
+  }
+  return it;
+}
+
+void write_summary_json(const Report& R, const std::string& path) {
+  std::ofstream js = open_for_writing(path);
+  js << "{\"study\": " << jstr(R.study) << ", \"size\": " << jstr(R.size) << ", \"grains\": " << R.grains
+     << ", \"wall_s\": " << jnum(R.wall_s) << ", \"threads\": " << R.threads << ", \"commit\": " << jstr(R.commit)
+     << ",\n \"metrics\": [\n";
+  for (std::size_t k = 0; k < R.metrics.size(); ++k) {
+    const Metric& m = R.metrics[k];
+    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << jnum(m.value) << ", \"thesis\": " << jnum(m.thesis)
+       << ", \"unit\": " << jstr(m.unit) << ", \"note\": " << jstr(m.note) << "}"
+       << (k + 1 < R.metrics.size() ? ",\n" : "\n");
+  }
+  js << " ],\n \"checks\": [\n";
+  for (std::size_t k = 0; k < R.checks.size(); ++k) {
+    const Check& c = R.checks[k];
+    js << "  {\"name\": " << jstr(c.name) << ", \"pass\": " << (c.pass ? "true" : "false")
+       << ", \"asserted\": " << (c.asserted ? "true" : "false") << ", \"detail\": " << jstr(c.detail) << "}"
+       << (k + 1 < R.checks.size() ? ",\n" : "\n");
+  }
+  js << " ],\n \"items\": [\n";
+  for (std::size_t k = 0; k < R.items.size(); ++k) {
+    const Item& i = R.items[k];
+    js << "  {\"id\": " << jstr(i.id) << ", \"file\": " << jstr(i.file) << ", \"metric\": " << jstr(i.metric)
+       << ", \"status\": " << jstr(i.status) << ", \"note\": " << jstr(i.note) << "}"
+       << (k + 1 < R.items.size() ? ",\n" : "\n");
+  }
+  js << " ],\n \"pass\": " << (R.passed() ? "true" : "false") << "}\n";
+}
+
+void write_report_md(const Report& R, const std::string& path) {
+  fmt::memory_buffer b;
+  auto o = std::back_inserter(b);
+  std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  fmt::format_to(o, "{}\n\n", R.text.title.empty() ? "# " + R.study : R.text.title);
+  const bool dirty = R.commit.size() > 6 && R.commit.substr(R.commit.size() - 6) == "+dirty";
+  fmt::format_to(o,
+                 "Generated by `dem2d reproduce {} --size {} --jobs {}` at commit `{}`{} on {}. Run time **{}** of "
+                 "wall time with {} run(s) at once, each on one thread. Every number and figure below comes from this "
+                 "run.\n\n",
+                 R.study, R.size, R.threads, R.commit,
+                 dirty ? " (the engine or study sources had changes not yet committed)" : "", date,
+                 format_duration(R.wall_s), R.threads);
+  if (!R.text.setup.empty()) fmt::format_to(o, "## Set-up\n\n{}\n", R.text.setup);
+  if (!R.text.results.empty()) fmt::format_to(o, "## Results\n\n{}\n", R.text.results);
+  // Every metric the thesis gives a number for: ours, the thesis's, the difference.
+  bool any = false;
+  for (const auto& m : R.metrics) any = any || std::isfinite(m.thesis);
+  if (any) {
+    fmt::format_to(o, "## Every number against the thesis\n\n| quantity | ours | thesis | difference | unit | note |\n"
+                      "|---|---|---|---|---|---|\n");
+    for (const auto& m : R.metrics) {
+      if (!std::isfinite(m.thesis)) continue;
+      const double d = m.value - m.thesis;
+      const std::string rel =
+          std::abs(m.thesis) > 0 && std::isfinite(d) ? fmt::format(" ({:+.1f} %)", 100 * d / std::abs(m.thesis)) : "";
+      fmt::format_to(o, "| {} | {} | {} | {}{} | {} | {} |\n", m.name, md_number(m.value, 4), md_number(m.thesis, 4),
+                     md_number(d, 3), rel, m.unit, m.note);
+    }
+    fmt::format_to(o, "\n");
+  }
+  fmt::format_to(o, "## Checks\n\n`--size smoke` exits non-zero when an asserted check fails.\n\n");
+  for (const auto& c : R.checks)
+    fmt::format_to(o, "- {} **{}**{}: {}\n", c.pass ? "pass" : "FAIL", c.name, c.asserted ? "" : " (reported only)",
+                   c.detail);
+  fmt::format_to(o, "\n");
+  if (!R.items.empty()) {
+    fmt::format_to(o, "## The thesis's figures and tables here\n\n| thesis | ours | key number | status |\n"
+                      "|---|---|---|---|\n");
+    for (const auto& i : R.items) {
+      const Metric* m = find_metric(R.metrics, i.metric);
+      std::string key = "-";
+      if (m)
+        key = fmt::format("{} = {} {}{}", m->name, md_number(m->value, 4), m->unit,
+                          std::isfinite(m->thesis) ? fmt::format(" (thesis {})", md_number(m->thesis, 4)) : "");
+      fmt::format_to(o, "| {} | [{}]({}) | {} | {}{} |\n", i.id, i.file, i.file, key, i.status,
+                     i.note.empty() ? "" : ": " + i.note);
+    }
+    fmt::format_to(o, "\n");
+  }
+  if (!R.text.discussion.empty()) fmt::format_to(o, "## Discussion\n\n{}\n", R.text.discussion);
+  fmt::format_to(o, "## Other metrics\n\n| quantity | value | unit | note |\n|---|---|---|---|\n");
+  for (const auto& m : R.metrics)
+    if (!std::isfinite(m.thesis)) fmt::format_to(o, "| {} | {} | {} | {} |\n", m.name, md_number(m.value, 4), m.unit, m.note);
+  fmt::format_to(o, "\n");
+  if (!R.text.regenerate.empty()) fmt::format_to(o, "## Files not kept here\n\n{}\n", R.text.regenerate);
+  std::ofstream f = open_for_writing(path);
+  f << fmt::to_string(b);
+}
+
+void write_items_tsv(const Report& R, const std::string& path) {
+  std::ofstream f = open_for_writing(path);
+  f << "# id\tfile\tvalue\tthesis\tunit\tmetric\tstatus\tnote\twall_s\tcommit\tsize\n";
+  for (const auto& i : R.items) {
+    const Metric* m = find_metric(R.metrics, i.metric);
+    f << tsv_field(i.id) << '\t' << tsv_field(i.file) << '\t' << (m ? jnum(m->value) : "null") << '\t'
+      << (m ? jnum(m->thesis) : "null") << '\t' << (m ? tsv_field(m->unit) : "") << '\t' << tsv_field(i.metric)
+      << '\t' << tsv_field(i.status) << '\t' << tsv_field(i.note) << '\t' << jnum(R.wall_s) << '\t'
+      << tsv_field(R.commit) << '\t' << tsv_field(R.size) << '\n';
+  }
+}
+
+}  // namespace dem2d::study

@@ -1,0 +1,98 @@
+// The study layer: what every thesis study is made of, so that a study holds only its own
+// physics (its plan, its reductions, its figures and its words). A study is a function from
+// Options to a Report; the layer runs its independent runs on a pool (job_pool.hpp), prepares
+// or reuses its samples by recipe (sample_cache.hpp), and writes summary.json, report.md and
+// its rows of the thesis index (report_writer.hpp, thesis_index.hpp) from the Report.
+//
+//   dem2d reproduce --list | STUDY | all   [--size smoke|full] [--jobs N]
+#pragma once
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace dem2d::study {
+
+inline constexpr double no_value = std::numeric_limits<double>::quiet_NaN();
+
+struct Options {
+  std::string size = "smoke";  // smoke: reduced, minutes, what CI runs; full: the thesis's size
+  int jobs = 1;                // independent runs at once (one thread each)
+  std::string out;             // the study's report folder
+  bool reuse_sample = false;   // reuse a prepared sample in `out` when its recipe matches
+  bool progress = true;        // status lines on stderr
+};
+
+// One number of the study (summary.json "metrics", the tables of report.md). thesis: NaN
+// when the thesis gives none.
+struct Metric {
+  std::string name;
+  double value = no_value;
+  double thesis = no_value;
+  std::string unit;
+  std::string note;
+};
+
+// A pass/fail statement on the physics. asserted = false: reported, never fails the run.
+struct Check {
+  std::string name;
+  bool pass = false;
+  std::string detail;
+  bool asserted = true;
+};
+
+// One row of the thesis index (reports/README.md): a figure or table of the thesis
+// (data/thesis_items.tsv names them), the file of ours beside it, and its key number.
+struct Item {
+  std::string id;           // as in data/thesis_items.tsv, e.g. "Fig 3.12"
+  std::string file;         // ours, relative to the study's folder, e.g. "fig_3_12_ft.png"
+  std::string metric;       // name of the key Metric ("" when the figure is a shape only)
+  // reproduced: within tolerance of the thesis (or its shape checks pass); differs: with
+  // `note` saying by how much
+  std::string status;
+  std::string note;
+};
+
+// The four parts of report.md the study writes itself (Markdown); the layer adds the
+// header (commit, size, grains, run time), the metric table against the thesis (value,
+// thesis, error), the checks and the index of figures.
+struct Text {
+  std::string title;       // "# ..." line of report.md
+  std::string setup;       // set-up: samples, parameters, the choices where the thesis is ambiguous
+  std::string results;     // what the figures show, beside the thesis
+  std::string discussion;  // why it differs, what was measured to find out
+  std::string regenerate;  // how to remake what is not committed (large HDF5 files)
+};
+
+struct Report {
+  std::string study, size, commit;
+  std::size_t grains = 0;   // the largest sample of the study
+  double wall_s = 0;        // the whole study, preparation included
+  int threads = 1;          // --jobs
+  std::vector<Metric> metrics;
+  std::vector<Check> checks;
+  std::vector<Item> items;
+  Text text;
+  // Set by the layer: true when every asserted check passes.
+  bool passed() const;
+};
+
+struct Study {
+  std::string name;   // dem2d reproduce NAME; reports/NAME
+  std::string title;  // one line for --list
+  std::string thesis; // the sections and figures it reproduces, e.g. "3.4-3.5, Figs 3.9-3.15"
+  std::function<Report(const Options&)> run;  // the study's runs and reductions
+  // Writes the figures and data files into o.out (the Report's items name them). Optional: a
+  // study whose figures need more than the Report (trajectories, snapshots) draws them in run.
+  std::function<void(const Options&, const Report&)> draw;
+};
+
+// Every registered study, in report order (registry.cpp).
+const std::vector<Study>& registry();
+const Study* find_study(const std::string& name);
+
+// Runs one study: validates the options, creates o.out, runs it, stamps commit, wall time and
+// threads, draws its figures, writes summary.json, report.md and items.tsv. Returns the Report.
+Report run_study(const Study& s, const Options& o);
+
+}  // namespace dem2d::study

@@ -1,0 +1,115 @@
+#include "validation/study/thesis_index.hpp"
+
+#include "core/split.hpp"
+#include "core/types.hpp"
+#include "validation/study/report_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace dem2d::study {
+
+namespace {
+
+struct ThesisItem {
+  std::string id, what, study;
+};
+
+struct OurRow {
+  std::string file, value, thesis, unit, metric, status, note, wall_s, commit, size;
+};
+
+std::vector<ThesisItem> read_thesis_items(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(fmt::format("cannot read the list of the thesis's figures '{}'", path));
+  std::vector<ThesisItem> out;
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    const auto c = split(line, '\t');
+    if (c.size() != 3)
+      throw InputError(fmt::format("{}:{}: {} tab-separated fields; expected 3 (id, what, study)", path, n, c.size()));
+    out.push_back({c[0], c[1], c[2]});
+  }
+  return out;
+}
+
+// reports/<study>/items.tsv (report_writer.hpp): id -> our row
+std::map<std::string, OurRow> read_our_rows(const std::string& path) {
+  std::map<std::string, OurRow> out;
+  std::ifstream f(path);
+  if (!f) return out;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto c = split(line, '\t');
+    if (c.size() < 11) continue;
+    out[c[0]] = {c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]};
+  }
+  return out;
+}
+
+std::string number_cell(const std::string& json_number) {
+  if (json_number == "null" || json_number.empty()) return "-";
+  return md_number(std::stod(json_number), 4);
+}
+
+}  // namespace
+
+int write_thesis_index(const std::string& reports_dir, const std::string& items_file) {
+  const std::vector<ThesisItem> items = read_thesis_items(items_file);
+  std::map<std::string, std::map<std::string, OurRow>> ours;  // study -> id -> row
+  for (const auto& i : items)
+    if (!ours.count(i.study)) ours[i.study] = read_our_rows(reports_dir + "/" + i.study + "/items.tsv");
+  int reproduced = 0, differs = 0, drawn = 0, not_yet = 0;
+  fmt::memory_buffer b;
+  auto o = std::back_inserter(b);
+  std::string rows;
+  for (const auto& i : items) {
+    const auto& st = ours[i.study];
+    const auto it = st.find(i.id);
+    if (it == st.end()) {
+      ++not_yet;
+      rows += fmt::format("| {} | {} | {} | - | - | - | - | not yet |\n", i.id, i.what, i.study);
+      continue;
+    }
+    const OurRow& r = it->second;
+    (r.status == "reproduced" ? reproduced : r.status == "drawn" ? drawn : differs) += 1;
+    const std::string key = r.metric.empty() ? "-" : fmt::format("{} [{}]", r.metric, r.unit);
+    rows += fmt::format("| {} | {} | [{}]({}/{}) | {} | {} | {} | {} ({}) | {}{} |\n", i.id, i.what, r.file, i.study,
+                        r.file, key, number_cell(r.value), number_cell(r.thesis),
+                        r.wall_s == "null" ? "-" : format_duration(std::stod(r.wall_s)), r.size, r.status,
+                        r.note.empty() ? "" : ": " + r.note);
+  }
+  fmt::format_to(o,
+                 "# The thesis, figure by figure\n\n"
+                 "One row per figure and table of Khellaf (2025) that dem2d reproduces (the list is "
+                 "`data/thesis_items.tsv`). Each row links our figure, gives the key number ours against the "
+                 "thesis's, the run time of the study that made it (and its size: smoke is the reduced sample CI "
+                 "runs, full the thesis's), and a status: **reproduced** (within the stated tolerance of the thesis's "
+                 "number, or its shape checks pass), **differs** (with the difference), **drawn** (a picture with no "
+                 "number to compare: set it beside the thesis's), or **not yet** (no study writes it yet). Each study's own report.md, in its folder, has the set-up, "
+                 "every number, the checks and the discussion.\n\n"
+                 "Regenerate: `dem2d reproduce all --size full --jobs 2` (every study), or `dem2d reproduce STUDY` "
+                 "for one; this page is rewritten after each.\n\n"
+                 "**{} rows: {} reproduced, {} differ, {} drawn, {} not yet.**\n\n"
+                 "| thesis | what | ours | key number | ours | thesis | run time (size) | status |\n"
+                 "|---|---|---|---|---|---|---|---|\n{}\n",
+                 items.size(), reproduced, differs, drawn, not_yet, rows);
+  std::filesystem::create_directories(reports_dir);
+  const std::string path = reports_dir + "/README.md";
+  std::ofstream f(path);
+  if (!f) throw InputError(fmt::format("cannot write '{}'", path));
+  f << fmt::to_string(b);
+  return int(items.size());
+}
+
+}  // namespace dem2d::study
