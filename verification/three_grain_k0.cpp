@@ -169,7 +169,7 @@ std::vector<Point> reference_path(const ContactParams& c, double mu, std::vector
     for (int i = 1; i <= sub; ++i) {
       const double load = prev + (path[k] - prev) * double(i) / sub;
       qs.solve(load);
-      if (dense) dense->push_back({load, k < n_load, qs.point(load)});
+      if (dense) dense->push_back({load, k, k < n_load, qs.point(load)});
     }
     prev = path[k];
     out.push_back(qs.point(path[k]));

@@ -32,6 +32,7 @@ Point measure_contacts(const std::vector<ContactRecord>& cs);
 // dense (optional): every load increment along the path, for drawing the loop.
 struct RefPoint {
   double sigma_v = 0;
+  std::size_t stage = 0;  // index into load_path(); 0 is the frictionless confinement
   bool loading = true;
   Point p;
 };
