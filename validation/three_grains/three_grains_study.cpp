@@ -132,11 +132,12 @@ Report run_study(const Options& o, Data& data) {
     min_area = std::min(min_area, ak);
     double dev = 0;
     for (std::size_t k = 0; k < path.size(); ++k) dev = std::max(dev, std::abs(m.run.points[k].k0 - m.ref[k].k0));
-    r.metrics.push_back(metric(fmt::format("mu{}_loop_area", m.mu), ak, ak_ref, "kPa",
-                               fmt::format("K0 loop (unload above load > 0); the 'thesis' column is the quasi-static reference; "
-                                           "F loop {:.4g} kPa", af)));
-    r.metrics.push_back(metric(fmt::format("mu{}_k0_end", m.mu), m.run.points.back().k0, m.ref.back().k0, "-",
-                               fmt::format("K0 back at 10 kPa (started at {:.4f}); reference column: quasi-static", m.run.points.front().k0)));
+    r.metrics.push_back(metric(fmt::format("mu{}_loop_area", m.mu), ak, no_value, "kPa",
+                               fmt::format("K0 loop (unload above load > 0; the thesis gives no number); quasi-static reference "
+                                           "{:.4g} kPa; F loop {:.4g} kPa", ak_ref, af)));
+    r.metrics.push_back(metric(fmt::format("mu{}_k0_end", m.mu), m.run.points.back().k0, no_value, "-",
+                               fmt::format("K0 back at 10 kPa (started at {:.4f}); quasi-static reference {:.4f}",
+                                           m.run.points.front().k0, m.ref.back().k0)));
     r.checks.push_back({fmt::format("mu{}_matches_quasi_static", m.mu), dev <= 1.5e-3,
                         fmt::format("max |K0 - K0_ref| at the stage ends {:.1e} <= 1.5e-3 (the rate effect of the 0.5 mm/s plate)", dev)});
     r.checks.push_back({fmt::format("mu{}_loop_open", m.mu), ak > 100 * std::abs(area0) && ak > 0,
