@@ -1,4 +1,5 @@
-// All parameters of one kind of contact (a material, a material pair, or a wall).
+// All parameters of one kind of contact (a material, a material pair, or a wall). Each field
+// has a row in contact/contact_param_table.cpp (key, unit, range, mixing rule).
 #pragma once
 #include "contact/normal_linear.hpp"
 #include "contact/rolling_params.hpp"

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "run/checkpoint_columns.hpp"
 #include "run/step_count.hpp"
 #include "scene/scene_toml.hpp"
 #include "world/model_dispatch.hpp"
@@ -269,25 +270,9 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
   f.write(c + "/wall_index", std::vector<std::int32_t>(w.wwall.begin(), w.wwall.end()));
   f.write(c + "/wall_ds", w.cw.ds);
   f.write(c + "/wall_theta", w.cw.theta);
-  std::vector<double> pp;
-  for (const auto& p : w.pair_params)
-    pp.insert(pp.end(), {p.normal.kn, p.normal.nu_n, p.tangential.ks, p.tangential.nu_s, p.tangential.mu_s,
-                         p.tangential.mu_k, p.rolling.damping, p.rolling.psi, p.rolling.stiffness});
-  f.write(c + "/pair_params", pp, 9);
-  std::vector<double> ws;
-  for (std::size_t q = 0; q < w.walls.size(); ++q) {
-    const Wall& wl = w.walls[q];
-    ws.insert(ws.end(), {wl.a.x(), wl.a.y(), wl.b.x(), wl.b.y(), wl.a0.x(), wl.a0.y(), wl.b0.x(), wl.b0.y(),
-                         wl.angle, wl.omega, wl.velocity.x(), wl.velocity.y(), double(int(wl.motion)),
-                         wl.servo.target_stress, wl.servo.alpha, wl.servo.max_speed, wl.servo.length,
-                         wl.servo.direction.x(), wl.servo.direction.y(), wl.work,
-                         wl.params.normal.kn, wl.params.normal.nu_n, wl.params.tangential.ks,
-                         wl.params.tangential.nu_s, wl.params.tangential.mu_s, wl.params.tangential.mu_k,
-                         wl.params.rolling.damping, wl.params.rolling.psi, wl.params.rolling.stiffness,
-                         w.wall_a_ref.empty() ? 0.0 : w.wall_a_ref[q].x(), w.wall_a_ref.empty() ? 0.0 : w.wall_a_ref[q].y(),
-                         w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].x(), w.wall_b_ref.empty() ? 0.0 : w.wall_b_ref[q].y()});
-  }
-  if (!ws.empty()) f.write(c + "/walls", ws, 33);
+  // named columns, read back by name (run/checkpoint_columns.hpp)
+  write_named_rows(f, c + "/pair_params", contact_param_rows(w.pair_params));
+  if (!w.walls.empty()) write_named_rows(f, c + "/walls", wall_rows(w));
 }
 
 // The checkpoint group to resume from, after every check that can be made before the state
@@ -421,6 +406,10 @@ std::string Simulation::verified_checkpoint(h5::File& f) {
 void Simulation::load_checkpoint(h5::File& f) {
   const std::string c = verified_checkpoint(f);
   World& w = world_;
+  // The named tables are read, and refused if their columns are not this build's, before the
+  // state is touched.
+  const NamedRows pair_params = read_named_rows(f, c + "/pair_params", contact_param_rows(w.pair_params).columns);
+  const NamedRows walls = w.walls.empty() ? NamedRows{} : read_named_rows(f, c + "/walls", wall_rows(w).columns);
   w.t = f.attr_double(c, "t");
   w.step = f.attr_int(c, "step");
   stage_ = int(f.attr_int(c, "stage"));
@@ -456,27 +445,8 @@ void Simulation::load_checkpoint(h5::File& f) {
   if (w.has_history()) w.cw.ds = f.read_doubles(c + "/wall_ds");
   if (w.has_rolling_history()) w.cw.theta = f.read_doubles(c + "/wall_theta");
   w.wpx.assign(w.wgrain.size(), 0.0); w.wpy.assign(w.wgrain.size(), 0.0);
-  auto pp = f.read_doubles(c + "/pair_params");
-  for (std::size_t k = 0; k < w.pair_params.size(); ++k) {
-    auto& p = w.pair_params[k];
-    const double* v = &pp[9 * k];
-    p.normal = {v[0], v[1]}; p.tangential = {v[2], v[3], v[4], v[5]}; p.rolling = {v[6], v[7], v[8]};
-  }
-  if (!w.walls.empty()) {
-    auto ws = f.read_doubles(c + "/walls");
-    w.wall_a_ref.resize(w.walls.size()); w.wall_b_ref.resize(w.walls.size());
-    for (std::size_t q = 0; q < w.walls.size(); ++q) {
-      const double* v = &ws[33 * q];
-      Wall& wl = w.walls[q];
-      wl.a = Vec2(v[0], v[1]); wl.b = Vec2(v[2], v[3]); wl.a0 = Vec2(v[4], v[5]); wl.b0 = Vec2(v[6], v[7]);
-      wl.angle = v[8]; wl.omega = v[9]; wl.velocity = Vec2(v[10], v[11]); wl.motion = WallMotionKind(int(v[12]));
-      wl.servo.target_stress = v[13]; wl.servo.alpha = v[14]; wl.servo.max_speed = v[15]; wl.servo.length = v[16];
-      wl.servo.direction = Vec2(v[17], v[18]); wl.work = v[19];
-      wl.params.normal = {v[20], v[21]}; wl.params.tangential = {v[22], v[23], v[24], v[25]};
-      wl.params.rolling = {v[26], v[27], v[28]};
-      w.wall_a_ref[q] = Vec2(v[29], v[30]); w.wall_b_ref[q] = Vec2(v[31], v[32]);
-    }
-  }
+  for (std::size_t k = 0; k < w.pair_params.size(); ++k) w.pair_params[k] = contact_params_at(pair_params, k);
+  if (!w.walls.empty()) set_walls(w, walls);
   // probes: schedule and rows as at the checkpoint; later rows are dropped
   auto read_vec_attr = [&](const std::string& name) {
     // stored as a vector attribute; read element-wise through the dataset-free API

@@ -1,5 +1,6 @@
 #include "sample/sample_file.hpp"
 
+#include "contact/contact_param_table.hpp"
 #include "io/h5_file.hpp"
 #include "io/xdmf.hpp"
 #include "scene/closest_key.hpp"
@@ -19,6 +20,11 @@ namespace {
 
 const char* snap = "/snapshots/000000";
 
+// The contact parameters a recipe holds: the rows of the laws the compression runs, normal
+// and tangential (visco-elastic, no rolling law: compression_contact). The rolling rows do
+// not change the sample, so two recipes that differ only there make the same sample.
+bool in_recipe(const ContactParamRow& row) { return row.law != ContactLaw::rolling; }
+
 // The numeric recipe fields by key; seed and placement are handled apart.
 double* number_field(Recipe& r, const std::string& k) {
   if (k == "width") return &r.width;
@@ -36,12 +42,7 @@ double* number_field(Recipe& r, const std::string& k) {
   if (k == "stress_tolerance") return &r.stress_tolerance;
   if (k == "max_time") return &r.max_time;
   if (k == "inertial_number") return &r.inertial_number;
-  if (k == "kn") return &r.contact.normal.kn;
-  if (k == "nu_n") return &r.contact.normal.nu_n;
-  if (k == "ks") return &r.contact.tangential.ks;
-  if (k == "nu_s") return &r.contact.tangential.nu_s;
-  if (k == "mu_s") return &r.contact.tangential.mu_s;
-  if (k == "mu_k") return &r.contact.tangential.mu_k;
+  if (const ContactParamRow* row = find_contact_param(k); row && in_recipe(*row)) return &row->ref(r.contact);
   return nullptr;
 }
 
@@ -61,11 +62,15 @@ void need_dataset(const h5::File& f, const std::string& path, const std::string&
 }  // namespace
 
 const std::vector<std::string>& recipe_keys() {
-  static const std::vector<std::string> keys = {
-      "width", "height", "dmin", "dmax", "a", "b", "pressure", "seed", "placement",
-      "initial_solid_fraction", "target_solid_fraction", "density", "eps",
-      "unbalanced_tolerance", "stress_tolerance", "max_time", "inertial_number",
-      "kn", "nu_n", "ks", "nu_s", "mu_s", "mu_k"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {
+        "width", "height", "dmin", "dmax", "a", "b", "pressure", "seed", "placement",
+        "initial_solid_fraction", "target_solid_fraction", "density", "eps",
+        "unbalanced_tolerance", "stress_tolerance", "max_time", "inertial_number"};
+    for (const auto& row : contact_param_table())
+      if (in_recipe(row)) k.push_back(row.key);
+    return k;
+  }();
   return keys;
 }
 

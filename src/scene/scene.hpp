@@ -2,6 +2,7 @@
 // This is plain data: scene_toml.cpp fills it, world/ builds the simulation from it.
 #pragma once
 #include "contact/contact_params.hpp"
+#include "contact/law_kinds.hpp"
 #include "core/types.hpp"
 #include <map>
 #include <optional>
@@ -10,10 +11,6 @@
 
 namespace dem2d {
 
-enum class TangentialLawKind { none, coulomb, visco_plastic, visco_elastic, stick_slip };
-enum class RollingLawKind { none, viscous, shifted_normal };
-// The lever radius of the shifted-normal law for two grains (contact/rolling_shifted_normal.hpp).
-enum class RollingLeverKind { harmonic, own };
 enum class NeighbourKind { automatic, listed, all_pairs, cell_grid };
 
 struct MaterialSpec {
@@ -23,7 +20,8 @@ struct MaterialSpec {
 };
 
 // Explicit parameters for contacts between two different materials. Without one, each
-// parameter is the arithmetic mean of the two materials' values.
+// parameter is mixed from the two materials' values (contact/contact_param_table.hpp,
+// mix_contact: the arithmetic mean).
 struct InteractionSpec {
   std::string material_a, material_b;
   ContactParams contact;

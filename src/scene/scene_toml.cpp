@@ -4,6 +4,7 @@
 // verification scene would give a wrong result that looks right.
 #include "scene/scene_toml.hpp"
 
+#include "contact/contact_param_table.hpp"
 #include "scene/closest_key.hpp"
 
 #include <toml++/toml.h>
@@ -270,16 +271,17 @@ struct Names {
   }
 };
 
-const Names<TangentialLawKind> tangential_names{{{"none", TangentialLawKind::none},
-                                                 {"coulomb", TangentialLawKind::coulomb},
-                                                 {"visco_plastic", TangentialLawKind::visco_plastic},
-                                                 {"visco_elastic", TangentialLawKind::visco_elastic},
-                                                 {"stick_slip", TangentialLawKind::stick_slip}}};
-const Names<RollingLawKind> rolling_names{{{"none", RollingLawKind::none},
-                                           {"viscous", RollingLawKind::viscous},
-                                           {"shifted_normal", RollingLawKind::shifted_normal}}};
-const Names<RollingLeverKind> lever_names{{{"harmonic", RollingLeverKind::harmonic},
-                                           {"own", RollingLeverKind::own}}};
+// The names of the laws live with the laws (contact/law_kinds.hpp).
+template <class E, std::size_t N>
+Names<E> names_of_kinds(const KindName<E> (&kinds)[N]) {
+  Names<E> n;
+  for (const auto& k : kinds) n.items.emplace_back(k.name, k.kind);
+  return n;
+}
+
+const Names<TangentialLawKind> tangential_names = names_of_kinds(tangential_law_names);
+const Names<RollingLawKind> rolling_names = names_of_kinds(rolling_law_names);
+const Names<RollingLeverKind> lever_names = names_of_kinds(rolling_lever_names);
 const Names<NeighbourKind> neighbour_names{{{"auto", NeighbourKind::automatic},
                                             {"listed", NeighbourKind::listed},
                                             {"all_pairs", NeighbourKind::all_pairs},
@@ -303,46 +305,16 @@ std::optional<E> read_enum(const Tbl& t, const std::string& k, const Names<E>& n
 }
 
 // ---------------------------------------------------------------------------------------
-// Contact parameters (materials, interactions, walls).
-
-const std::vector<std::string> contact_keys = {"kn",   "ks",   "nu_n",           "nu_s",
-                                               "mu_s", "mu_k", "rolling_damping", "psi",
-                                               "rolling_stiffness"};
-
-template <class P>  // ContactParams or const ContactParams
-auto& contact_field(P& p, const std::string& k) {
-  if (k == "kn") return p.normal.kn;
-  if (k == "ks") return p.tangential.ks;
-  if (k == "nu_n") return p.normal.nu_n;
-  if (k == "nu_s") return p.tangential.nu_s;
-  if (k == "mu_s") return p.tangential.mu_s;
-  if (k == "mu_k") return p.tangential.mu_k;
-  if (k == "rolling_damping") return p.rolling.damping;
-  if (k == "rolling_stiffness") return p.rolling.stiffness;
-  return p.rolling.psi;  // "psi"
-}
-
-// The range each contact parameter must lie in (the message says what was expected).
-std::string contact_range_error(const std::string& k, double v) {
-  if (k == "kn") return v > 0 ? "" : "a positive normal stiffness kn in N/m per m";
-  if (k == "ks") return v >= 0 ? "" : "a tangential stiffness ks >= 0 in N/m per m";
-  if (k == "nu_n") return v >= 0 ? "" : "a normal damping nu_n >= 0 in kg/s per m";
-  if (k == "nu_s") return v >= 0 ? "" : "a tangential damping nu_s >= 0 in kg/s per m";
-  if (k == "mu_s") return v >= 0 ? "" : "a static friction coefficient mu_s >= 0";
-  if (k == "mu_k") return v >= 0 ? "" : "a kinetic friction coefficient mu_k >= 0";
-  if (k == "rolling_damping") return v >= 0 ? "" : "a rolling damping >= 0 in N m s per m";
-  if (k == "rolling_stiffness") return v > 0 ? "" : "a positive rolling stiffness factor (k_r = factor * ks * r_eff^2)";
-  return v >= 0 ? "" : "a rolling shift coefficient psi >= 0";  // psi
-}
+// Contact parameters (materials, interactions, walls): keys, ranges and the mixing rule are
+// the rows of contact/contact_param_table.cpp.
 
 // Reads the contact keys present in t over `p` (which holds the defaults). mu_k given
 // without mu_s is kept; mu_s given without mu_k sets mu_k = mu_s (the one-mu laws).
 void read_contact(const Tbl& t, ContactParams& p) {
-  for (const auto& k : contact_keys) {
-    if (auto v = t.num(k)) {
-      const std::string err = contact_range_error(k, *v);
-      t.require(k, err.empty(), err);
-      contact_field(p, k) = *v;
+  for (const auto& row : contact_param_table()) {
+    if (auto v = t.num(row.key)) {
+      t.require(row.key, row.in_range(*v), row.expected);
+      row.ref(p) = *v;
     }
   }
   if (t.has("mu_s") && !t.has("mu_k")) p.tangential.mu_k = p.tangential.mu_s;
@@ -358,13 +330,6 @@ void check_contact(const Ctx& c, const toml::node* n, const std::string& what,
     fail(c, n, what + ": mu_k = " + fmt_double(p.tangential.mu_k) + " > mu_s = " +
                    fmt_double(p.tangential.mu_s) +
                    ": the kinetic friction coefficient must not exceed the static one");
-}
-
-ContactParams mean_contact(const ContactParams& a, const ContactParams& b) {
-  ContactParams m;
-  for (const auto& k : contact_keys)
-    contact_field(m, k) = 0.5 * (contact_field(a, k) + contact_field(b, k));
-  return m;
 }
 
 template <class T>
@@ -450,7 +415,7 @@ struct Reader {
       const toml::table& et = element_table(c, *a, i, "materials");
       Tbl t{c, et, element_path("materials", et, i, true)};
       std::vector<std::string> keys = {"name", "density"};
-      keys.insert(keys.end(), contact_keys.begin(), contact_keys.end());
+      keys.insert(keys.end(), contact_param_keys().begin(), contact_param_keys().end());
       t.check_keys(keys);
       MaterialSpec m;
       if (auto n = t.str("name")) m.name = *n;
@@ -481,7 +446,7 @@ struct Reader {
       const toml::table& et = element_table(c, *a, i, "interactions");
       Tbl t{c, et, "interactions[" + std::to_string(i) + "]"};
       std::vector<std::string> keys = {"materials"};
-      keys.insert(keys.end(), contact_keys.begin(), contact_keys.end());
+      keys.insert(keys.end(), contact_param_keys().begin(), contact_param_keys().end());
       t.check_keys(keys);
       const toml::array* pair = t.array("materials");
       if (!pair) t.missing("materials", "the two material names, [\"a\", \"b\"]");
@@ -498,8 +463,9 @@ struct Reader {
         if ((o.material_a == in.material_a && o.material_b == in.material_b) ||
             (o.material_a == in.material_b && o.material_b == in.material_a))
           t.bad("materials", "a pair not given by an earlier [[interactions]]");
-      // Keys not given take the mean of the two materials (scene.hpp, InteractionSpec).
-      in.contact = mean_contact(ma->contact, mb->contact);
+      // Keys not given take the mix of the two materials (scene.hpp, InteractionSpec), the
+      // rule build_world uses for a pair without an interaction.
+      in.contact = mix_contact(ma->contact, mb->contact);
       read_contact(t, in.contact);
       check_contact(c, &et, t.path + " (" + in.material_a + "-" + in.material_b + ")", in.contact);
       s.interactions.push_back(in);
@@ -652,7 +618,7 @@ struct Reader {
       Tbl t{c, et, element_path("walls", et, i, true)};
       std::vector<std::string> keys = {"name", "a", "b", "material", "motion", "velocity", "pivot",
                                        "omega", "servo"};
-      keys.insert(keys.end(), contact_keys.begin(), contact_keys.end());
+      keys.insert(keys.end(), contact_param_keys().begin(), contact_param_keys().end());
       t.check_keys(keys);
       WallSpec w;
       if (auto n = t.str("name")) w.name = *n;
@@ -981,12 +947,14 @@ struct Reader {
                            std::vector<WallSpec>& walls) const {
     const std::string& key = ch.key;
     const double v = ch.values[0];
-    auto contact = [&](ContactParams& p, const std::string& f) {
-      const std::string err = contact_range_error(f, v);
+    auto contact = [&](ContactParams& p, const std::string& f) -> std::string {
+      const ContactParamRow* row = find_contact_param(f);
+      if (!row) return "";  // settable_keys lets no other key through
+      if (!row->in_range(v)) return row->expected;
       // A stage's mu_s alone does not move mu_k (unlike in a table): the combination is
       // checked after all of the stage's changes, so lowering both in one stage is fine.
-      if (err.empty()) contact_field(p, f) = v;
-      return err;
+      row->ref(p) = v;
+      return "";
     };
     for (auto& m : mats) {
       const std::string p = "materials." + m.name + ".";
@@ -996,7 +964,7 @@ struct Reader {
       const std::string p = "walls." + w.name + ".";
       if (key.compare(0, p.size(), p) != 0) continue;
       const std::string f = key.substr(p.size());
-      if (std::find(contact_keys.begin(), contact_keys.end(), f) != contact_keys.end()) return contact(w.contact, f);
+      if (find_contact_param(f)) return contact(w.contact, f);
       if (f == "motion") w.motion = static_cast<WallMotionKind>(static_cast<int>(v));
       if (f == "servo.target_stress") return v >= 0 ? "" : "a compressive stress >= 0 in Pa";
       if (f == "servo.alpha") return v > 0 && v <= 1 ? "" : "a fraction in (0, 1]";
@@ -1269,9 +1237,6 @@ RollingLawKind rolling_law_from_name(const std::string& name) {
   throw InputError("unknown rolling law '" + name + "': expected one of " + join(rolling_names.words()) +
                    hint(name, rolling_names.words()));
 }
-std::string to_string(TangentialLawKind k) { return tangential_names.name(k); }
-std::string to_string(RollingLawKind k) { return rolling_names.name(k); }
-std::string to_string(RollingLeverKind k) { return lever_names.name(k); }
 std::string to_string(NeighbourKind k) { return neighbour_names.name(k); }
 std::string to_string(WallMotionKind k) { return motion_names.name(k); }
 std::string to_string(ProbeKind k) { return probe_names.name(k); }
@@ -1280,9 +1245,9 @@ std::vector<std::string> settable_keys(const Scene& scene) {
   std::vector<std::string> out = {"gravity"};
   for (const auto& g : scene.groups) out.push_back("groups." + g.name + ".gravity");
   for (const auto& m : scene.materials)
-    for (const auto& k : contact_keys) out.push_back("materials." + m.name + "." + k);
+    for (const auto& k : contact_param_keys()) out.push_back("materials." + m.name + "." + k);
   for (const auto& w : scene.walls) {
-    for (const auto& k : contact_keys) out.push_back("walls." + w.name + "." + k);
+    for (const auto& k : contact_param_keys()) out.push_back("walls." + w.name + "." + k);
     // omega turns the wall about its pivot and velocity translates it, whatever its motion
     // was (world/build_world.cpp, apply_change); motion switches between the four kinds.
     for (const char* f : {"motion", "omega", "velocity"}) out.push_back("walls." + w.name + "." + f);

@@ -25,12 +25,10 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
 std::vector<std::string> settable_keys(const Scene& scene);
 
 // Parses the names used in the file for the enumerations (the same words as docs/scenes.md).
-// Throw InputError on an unknown word, naming the closest valid one.
+// Throw InputError on an unknown word, naming the closest valid one. The laws' to_string is
+// in contact/law_kinds.hpp.
 TangentialLawKind tangential_law_from_name(const std::string& name);
 RollingLawKind rolling_law_from_name(const std::string& name);
-std::string to_string(TangentialLawKind k);
-std::string to_string(RollingLawKind k);
-std::string to_string(RollingLeverKind k);
 std::string to_string(NeighbourKind k);
 std::string to_string(WallMotionKind k);
 std::string to_string(ProbeKind k);

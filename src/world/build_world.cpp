@@ -1,4 +1,5 @@
 #include "world/build_world.hpp"
+#include "contact/contact_param_table.hpp"
 #include "io/h5_file.hpp"
 #include "world/neighbour_update.hpp"
 #include <algorithm>
@@ -7,17 +8,6 @@
 #include <limits>
 
 namespace dem2d {
-
-ContactParams mix_params(const ContactParams& a, const ContactParams& b) {
-  auto m = [](double x, double y) { return 0.5 * (x + y); };
-  ContactParams c;
-  c.normal = {m(a.normal.kn, b.normal.kn), m(a.normal.nu_n, b.normal.nu_n)};
-  c.tangential = {m(a.tangential.ks, b.tangential.ks), m(a.tangential.nu_s, b.tangential.nu_s),
-                  m(a.tangential.mu_s, b.tangential.mu_s), m(a.tangential.mu_k, b.tangential.mu_k)};
-  c.rolling = {m(a.rolling.damping, b.rolling.damping), m(a.rolling.psi, b.rolling.psi),
-               m(a.rolling.stiffness, b.rolling.stiffness)};
-  return c;
-}
 
 void read_grains_snapshot(const std::string& file, int index, std::vector<GrainSpec>& out,
                           const std::string& group) {
@@ -76,7 +66,7 @@ void fill_pair_table(World& w, const Scene& s) {
   for (int a = 0; a < nm; ++a)
     for (int b = 0; b < nm; ++b)
       w.pair_params[std::size_t(a * nm + b)] =
-          a == b ? s.materials[a].contact : mix_params(s.materials[a].contact, s.materials[b].contact);
+          a == b ? s.materials[a].contact : mix_contact(s.materials[a].contact, s.materials[b].contact);
   for (const auto& it : s.interactions) {
     const int a = find_index(s.materials, it.material_a), b = find_index(s.materials, it.material_b);
     if (a < 0 || b < 0) continue;  // the parser has named the bad material already
@@ -198,18 +188,9 @@ World build_world(const Scene& s, BuildReport* report) {
 namespace {
 
 double& contact_field(ContactParams& c, const std::string& f, const std::string& key) {
-  if (f == "kn") return c.normal.kn;
-  if (f == "nu_n") return c.normal.nu_n;
-  if (f == "ks") return c.tangential.ks;
-  if (f == "nu_s") return c.tangential.nu_s;
-  if (f == "mu_s") return c.tangential.mu_s;
-  if (f == "mu_k") return c.tangential.mu_k;
-  if (f == "mu") return c.tangential.mu_s;
-  if (f == "rolling_damping") return c.rolling.damping;
-  if (f == "psi") return c.rolling.psi;
-  if (f == "rolling_stiffness") return c.rolling.stiffness;
-  throw InputError(fmt::format("stage setting '{}': '{}' is not a contact parameter "
-                               "(kn, nu_n, ks, nu_s, mu_s, mu_k, rolling_damping, psi, rolling_stiffness)", key, f));
+  if (const ContactParamRow* row = find_contact_param(f)) return row->ref(c);
+  throw InputError(fmt::format("stage setting '{}': '{}' is not a contact parameter ({})", key, f,
+                               fmt::join(contact_param_keys(), ", ")));
 }
 
 std::vector<std::string> split_dots(const std::string& k) {
@@ -266,7 +247,7 @@ void apply_change(World& w, const Scene& s, const SettingChange& c) {
         // recompute the mean with the other material's own value
         ContactParams own = w.pair_params[std::size_t(m * w.n_materials + m)];
         contact_field(own, parts[2], c.key) = v;
-        const ContactParams mixed = mix_params(own, w.pair_params[std::size_t(b * w.n_materials + b)]);
+        const ContactParams mixed = mix_contact(own, w.pair_params[std::size_t(b * w.n_materials + b)]);
         w.pair_params[std::size_t(m * w.n_materials + b)] = w.pair_params[std::size_t(b * w.n_materials + m)] = mixed;
       }
     }

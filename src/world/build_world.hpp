@@ -14,8 +14,8 @@ struct BuildReport {
 
 World build_world(const Scene& s, BuildReport* report = nullptr);
 
-// Pair table entry for two materials: an explicit interaction, else the mean of each value.
-ContactParams mix_params(const ContactParams& a, const ContactParams& b);
+// A pair of materials takes its [[interactions]] entry, else mix_contact of the two materials
+// (contact/contact_param_table.hpp).
 
 // Applies one stage setting change to a live world (keys as in docs/scenes.md).
 void apply_change(World& w, const Scene& s, const SettingChange& c);

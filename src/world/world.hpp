@@ -4,13 +4,14 @@
 // gives the same bits (docs/architecture.md).
 #pragma once
 #include "contact/contact_params.hpp"
+#include "contact/law_kinds.hpp"
 #include "core/contact_record.hpp"
 #include "core/grains.hpp"
 #include "core/parallel.hpp"
 #include "core/reuse.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "neighbour/pair_list.hpp"
-#include "scene/scene.hpp"
+#include "scene/scene.hpp"  // NeighbourKind
 #include "walls/wall.hpp"
 #include <cstdint>
 #include <vector>
