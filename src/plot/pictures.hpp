@@ -58,6 +58,9 @@ struct Line {
   std::vector<double> x, y;
   std::string style = "lines";
 };
+inline Line make_line(std::string title, std::vector<double> x, std::vector<double> y, std::string style = "lines") {
+  return Line{std::move(title), std::move(x), std::move(y), std::move(style)};
+}
 void plot_lines(const std::vector<Line>& lines, const std::string& xlabel,
                 const std::string& ylabel, const std::string& out_png, bool logx = false,
                 bool logy = false, const std::string& title = "");

@@ -11,17 +11,9 @@ namespace dem2d::laws {
 
 namespace {
 
-plot::Line line(std::string title, std::vector<double> x, std::vector<double> y, std::string style = "lines") {
-  plot::Line l;
-  l.title = std::move(title);
-  l.x = std::move(x);
-  l.y = std::move(y);
-  l.style = std::move(style);
-  return l;
-}
 
 plot::Line level(std::string title, double x0, double x1, double y, std::string style = "lines dt 2") {
-  return line(std::move(title), {x0, x1}, {y, y}, std::move(style));
+  return plot::make_line(std::move(title), {x0, x1}, {y, y}, std::move(style));
 }
 
 // Fig. 3.9: friction force and slip against the relative displacement of the driven grain.
@@ -55,12 +47,12 @@ void draw_driven(const verify::DrivenGrainRun& d, const std::string& out) {
     u = u1;
   }
   const double x1 = X.back();
-  plot::plot_lines({line("simulation", X, F), line("analytic sawtooth (eq. 3.5-3.8)", ax, ay, "lines dt 3 lc rgb 'black'"),
+  plot::plot_lines({plot::make_line("simulation", X, F), plot::make_line("analytic sawtooth (eq. 3.5-3.8)", ax, ay, "lines dt 3 lc rgb 'black'"),
                     level("mu_s Fn", 0, x1, hi), level("mu_k Fn (mean)", 0, x1, d.mu_k * d.Fn),
                     level("(2 mu_k - mu_s) Fn", 0, x1, lo)},
                    "relative displacement [nm]", "friction force Fs [N/m]", out + "/fig_3_09_friction.png", false, false,
                    "Fig. 3.9: driven grain, V = 1e-5 m/s, stick-slip law");
-  plot::plot_lines({line("simulation", X, S), line("analytic staircase", sx, sy, "lines dt 3 lc rgb 'black'")},
+  plot::plot_lines({plot::make_line("simulation", X, S), plot::make_line("analytic staircase", sx, sy, "lines dt 3 lc rgb 'black'")},
                    "relative displacement [nm]", "slip (displacement - spring) [nm]", out + "/fig_3_09_slip.png", false, false,
                    "Fig. 3.9: slip of the driven grain");
 }
@@ -73,7 +65,7 @@ void draw_tray(const std::vector<TrayLaw>& laws, const std::string& out) {
     const auto& H = l.run.height;
     std::vector<double> y;
     for (double v : H.last) y.push_back(v * 1e3);
-    h.push_back(line(l.title, H.t, y));
+    h.push_back(plot::make_line(l.title, H.t, y));
     t_end = std::max(t_end, H.t.back());
     // friction on grain 1 holding it up is -Ft (the grain-grain normal points down-left from
     // grain 1, so s has a negative vertical part); Coulomb changes sign nearly every step, so
@@ -83,10 +75,10 @@ void draw_tray(const std::vector<TrayLaw>& laws, const std::string& out) {
     if (l.name == "coulomb") {
       B.band(x, v);
       for (double& q : v) q = -q;
-      f.push_back(line(l.title + " (band of each 1.3 ms)", x, v, "lines"));
+      f.push_back(plot::make_line(l.title + " (band of each 1.3 ms)", x, v, "lines"));
     } else {
       for (double q : B.mean) v.push_back(-q);
-      f.push_back(line(l.title, B.t, v));
+      f.push_back(plot::make_line(l.title, B.t, v));
     }
   }
   h.push_back(level("floor", 0, t_end, 0.0, "lines dt 2 lc rgb 'black'"));
@@ -116,8 +108,8 @@ void draw_incline(const InclineFigures& F, const std::string& out) {
   std::vector<double> bx, by;
   F.fs_over_p.band(bx, by);
   const double t1 = F.tan_beta.t.back();
-  plot::plot_lines({line("Fs / P (simulation)", bx, by, "lines"), line("tan(beta)", F.tan_beta.t, F.tan_beta.last),
-                    line("analytic sin(beta) (Fs = P sin beta)", sb_t, sb, "lines dt 3 lc rgb 'black'"),
+  plot::plot_lines({plot::make_line("Fs / P (simulation)", bx, by, "lines"), plot::make_line("tan(beta)", F.tan_beta.t, F.tan_beta.last),
+                    plot::make_line("analytic sin(beta) (Fs = P sin beta)", sb_t, sb, "lines dt 3 lc rgb 'black'"),
                     level("mu_s", 0, t1, F.mu_s, "lines dt 2 lc rgb 'gray'"),
                     level("(2 mu_k - mu_s) Fn / P, steady sliding", F.t_stop, t1, (2 * F.mu_k - F.mu_s) * F.fn_hold / F.P)},
                    "time [s]", "Fs / P,  tan(beta)", out + "/fig_3_14_friction_tanb.png", false, false,
@@ -128,7 +120,7 @@ void draw_incline(const InclineFigures& F, const std::string& out) {
   for (double& t : zx) t = (t - F.t_stop) * 1e3;
   const double z1 = zx.back();
   const double fn = F.fn_hold;
-  plot::plot_lines({line("Fs (simulation)", zx, zy, "lines"), level("mu_s Fn", 0, z1, F.mu_s * fn),
+  plot::plot_lines({plot::make_line("Fs (simulation)", zx, zy, "lines"), level("mu_s Fn", 0, z1, F.mu_s * fn),
                     level("mu_k Fn", 0, z1, F.mu_k * fn), level("(2 mu_k - mu_s) Fn", 0, z1, (2 * F.mu_k - F.mu_s) * fn)},
                    "time after the plate stops [ms]", "friction force Fs [N/m]", out + "/fig_3_14b_zoom.png", false, false,
                    "Fig. 3.14b: transition, stick-slip and steady sliding at tan(beta) = mu_s");
@@ -143,9 +135,9 @@ void draw_incline(const InclineFigures& F, const std::string& out) {
   const double a_k = F.g * (std::sin(b) - F.mu_k * std::cos(b));
   const double a_s = F.g * (std::sin(b) - (2 * F.mu_k - F.mu_s) * std::cos(b));
   const double ts = (F.t_first_slip - F.t_stop) * 1e3, tq = (F.t_steady - F.t_stop) * 1e3, te = vx.back();
-  plot::plot_lines({line("simulation", vx, vy),
-                    line("g (sin b - mu_k cos b): mean friction mu_k Fn", {ts, te}, {0.0, a_k * (te - ts)}, "lines dt 2"),
-                    line("g (sin b - (2 mu_k - mu_s) cos b): steady sliding", {tq, te},
+  plot::plot_lines({plot::make_line("simulation", vx, vy),
+                    plot::make_line("g (sin b - mu_k cos b): mean friction mu_k Fn", {ts, te}, {0.0, a_k * (te - ts)}, "lines dt 2"),
+                    plot::make_line("g (sin b - (2 mu_k - mu_s) cos b): steady sliding", {tq, te},
                          {F.v_steady * 1e3, F.v_steady * 1e3 + a_s * (te - tq)}, "lines dt 3 lc rgb 'black'")},
                    "time after the plate stops [ms]", "down-slope velocity [mm/s]", out + "/fig_3_15_velocity.png", false, false,
                    "Fig. 3.15: translation velocity at tan(beta) = mu_s");
@@ -156,9 +148,9 @@ void draw_incline(const InclineFigures& F, const std::string& out) {
     wy.push_back(F.v_zoom.last[k] * 1e3);
   }
   const double we = wx.back();
-  plot::plot_lines({line("simulation", wx, wy),
-                    line("g (sin b - mu_k cos b): mean friction mu_k Fn", {ts, we}, {0.0, a_k * (we - ts)}, "lines dt 2"),
-                    line("g (sin b - (2 mu_k - mu_s) cos b): steady sliding", {tq, we},
+  plot::plot_lines({plot::make_line("simulation", wx, wy),
+                    plot::make_line("g (sin b - mu_k cos b): mean friction mu_k Fn", {ts, we}, {0.0, a_k * (we - ts)}, "lines dt 2"),
+                    plot::make_line("g (sin b - (2 mu_k - mu_s) cos b): steady sliding", {tq, we},
                          {F.v_steady * 1e3, F.v_steady * 1e3 + a_s * (we - tq)}, "lines dt 3 lc rgb 'black'")},
                    "time after the plate stops [ms]", "down-slope velocity [mm/s]", out + "/fig_3_15b_velocity_start.png", false,
                    false, "Fig. 3.15: the first milliseconds (transition, stick-slip, steady sliding)");

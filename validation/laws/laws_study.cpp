@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <mutex>
 
 namespace dem2d::laws {
 
@@ -374,8 +373,11 @@ Report run_study(const Options& o, Data& data) {
   r.metrics.push_back(metric("incline_stick_slip_phase_friction", inc.stick_slip_mean, no_value, "Fs/Fn",
                              "mean over the whole stick-slip phase, first slip to steady sliding (thesis: decreasing with the velocity)"));
   r.metrics.push_back(metric("incline_steady_friction", inc.steady_friction, 2 * F.mu_k - F.mu_s, "Fs/Fn", "steady sliding; thesis Fs = Fs_min = (2 mu_k - mu_s) Fn"));
-  r.metrics.push_back(metric("incline_steady_acceleration", inc.steady_accel, a_steady_ref, "m/s^2",
-                             "least squares over the steady sliding; g (sin b - (2 mu_k - mu_s) cos b) at the held angle"));
+  // The thesis gives no number for the acceleration: the analytic value goes in the note.
+  r.metrics.push_back(metric("incline_steady_acceleration", inc.steady_accel, no_value, "m/s^2",
+                             fmt::format("least squares over the steady sliding; analytic g (sin b - (2 mu_k - mu_s) cos b) "
+                                         "= {:.6g} at the held angle",
+                                         a_steady_ref)));
   r.metrics.push_back(metric("incline_steady_after", inc.steady_after * 1e3, no_value, "ms",
                              fmt::format("from the stop to the last stick, at a down-slope speed of {:.3g} mm/s", F.v_steady * 1e3)));
   r.checks.push_back({"incline_friction_follows_P_sin_beta", inc.pre_onset_dev <= 2e-4,
@@ -505,25 +507,9 @@ Report run_study(const Options& o, Data& data) {
 }  // namespace
 
 study::Study study() {
-  auto data = std::make_shared<Data>();
-  auto mutex = std::make_shared<std::mutex>();
-  study::Study s;
-  s.name = "laws";
-  s.title = "friction laws: driven stick-slip grain, two grains in a tray, tilting plate";
-  s.thesis = "3.4-3.5, Figs 3.9, 3.11-3.12, 3.14-3.15";
-  s.run = [data, mutex](const Options& o) {
-    std::lock_guard<std::mutex> lock(*mutex);
-    *data = Data{};
-    return run_study(o, *data);
-  };
-  s.draw = [data, mutex](const Options& o, const Report&) {
-    std::lock_guard<std::mutex> lock(*mutex);
-    if (data->out != o.out)
-      throw InputError(fmt::format("reproduce laws: draw into '{}' without a run there (the series are kept by run)", o.out));
-    draw_figures(*data, o.out);
-    *data = Data{};  // the series are large; the figures and their .dat files keep them
-  };
-  return s;
+  return study::study_with_series<Data>("laws",
+                                        "friction laws: driven stick-slip grain, two grains in a tray, tilting plate",
+                                        "3.4-3.5, Figs 3.9, 3.11-3.12, 3.14-3.15", run_study, draw_figures);
 }
 
 }  // namespace dem2d::laws

@@ -87,6 +87,21 @@ struct Study {
   std::function<void(const Options&, const Report&)> draw;
 };
 
+// A study whose figures need the series its run keeps in memory (trajectories, loops):
+// run(options, data) fills Data and returns the Report, draw(data, folder) draws from it,
+// both inside the study's run, so nothing is kept between two runs.
+template <class Data, class Run, class Draw>
+Study study_with_series(std::string name, std::string title, std::string thesis, Run run, Draw draw) {
+  return {std::move(name), std::move(title), std::move(thesis),
+          [run, draw](const Options& o) {
+            Data data;
+            Report r = run(o, data);
+            draw(data, o.out);
+            return r;
+          },
+          nullptr};
+}
+
 // Every registered study, in report order (registry.cpp).
 const std::vector<Study>& registry();
 const Study* find_study(const std::string& name);

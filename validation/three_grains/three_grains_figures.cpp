@@ -13,14 +13,6 @@ namespace {
 
 namespace tg = verify::three_grain;
 
-plot::Line line(std::string title, std::vector<double> x, std::vector<double> y, std::string style = "lines") {
-  plot::Line l;
-  l.title = std::move(title);
-  l.x = std::move(x);
-  l.y = std::move(y);
-  l.style = std::move(style);
-  return l;
-}
 
 // The reference loop of one mu, split into its branches (one series per contiguous run of
 // a branch; the legend names each branch once).
@@ -36,7 +28,7 @@ void reference_lines(const MuRun& m, double (*get)(const tg::Point&), bool by_br
     std::string title;
     if (by_branch && !named[i]) { title = fmt::format("{}, {}", label, branch_title(b)); named[i] = true; }
     if (!by_branch && !named[0]) { title = label; named[0] = true; }
-    out.push_back(line(title, x, y, by_branch ? fmt::format("lines lc rgb '{}'", colour[i]) : "lines"));
+    out.push_back(plot::make_line(title, x, y, by_branch ? fmt::format("lines lc rgb '{}'", colour[i]) : "lines"));
   };
   for (std::size_t k = 0; k < m.dense.size(); ++k) {
     if (by_branch && m.branch[k] != cur) {
@@ -60,7 +52,7 @@ plot::Line stage_points(const MuRun& m, double (*get)(const tg::Point&), const s
     x.push_back(m.run.sigma_v[k] / 1e3);
     y.push_back(get(m.run.points[k]));
   }
-  return line(title, x, y, style);
+  return plot::make_line(title, x, y, style);
 }
 
 double k0_of(const tg::Point& p) { return p.k0; }
@@ -123,7 +115,7 @@ void draw_figures(const Data& d, const std::string& out) {
           x.push_back(m->dense[k].sigma_v / 1e3);
           y.push_back(m->dense[k].p.mobilised / m->mu);
         }
-      L.push_back(line(fmt::format("quasi-static |Ft| / (mu Fn), mu = {}", m->mu), x, y));
+      L.push_back(plot::make_line(fmt::format("quasi-static |Ft| / (mu Fn), mu = {}", m->mu), x, y));
       L.push_back(stage_points(*m, mob_of, fmt::format("simulation, mu = {}", m->mu), "points pt 6"));
       for (double& v : L.back().y) v /= m->mu;
     }

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <mutex>
 
 namespace dem2d::three_grains {
 
@@ -264,25 +263,9 @@ Report run_study(const Options& o, Data& data) {
 }  // namespace
 
 study::Study study() {
-  auto data = std::make_shared<Data>();
-  auto mutex = std::make_shared<std::mutex>();
-  study::Study s;
-  s.name = "three_grains";
-  s.title = "three-grain assembly: K0 and F through an oedometric cycle, mu = 0, 0.02, 0.4 (full: more)";
-  s.thesis = "4.5.3-4.5.5, Figs 4.10-4.13";
-  s.run = [data, mutex](const Options& o) {
-    std::lock_guard<std::mutex> lock(*mutex);
-    *data = Data{};
-    return run_study(o, *data);
-  };
-  s.draw = [data, mutex](const Options& o, const Report&) {
-    std::lock_guard<std::mutex> lock(*mutex);
-    if (data->out != o.out)
-      throw InputError(fmt::format("reproduce three_grains: draw into '{}' without a run there (the series are kept by run)", o.out));
-    draw_figures(*data, o.out);
-    *data = Data{};
-  };
-  return s;
+  return study::study_with_series<Data>("three_grains",
+                                        "three-grain assembly: K0 and F through an oedometric cycle, mu = 0, 0.02, 0.4 (full: more)",
+                                        "4.5.3-4.5.5, Figs 4.10-4.13", run_study, draw_figures);
 }
 
 }  // namespace dem2d::three_grains
