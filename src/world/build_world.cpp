@@ -186,10 +186,16 @@ World build_world(const Scene& s, BuildReport* report) {
   const TimeStepInfo ts = choose_time_step(w, s.time_step);
   w.dt = ts.dt;
   if (!(w.dt > 0)) throw InputError(s.source_file + ": time_step: the step is not positive (dt or eps)");
+  if (!std::isfinite(w.dt))
+    throw InputError(fmt::format("{}: time_step: dt = eps sqrt(m_min/kn) is {} (eps = {}): a normal stiffness kn of "
+                                 "0 or too small for a double; give kn > 0 or time_step.dt",
+                                 s.source_file, w.dt, s.time_step.eps));
+  // the limit of the engine's scheme (world/time_step.cpp), below the central-difference one
   if (w.dt > ts.dt_critical && !s.time_step.force)
-    throw InputError(fmt::format("{}: time_step: dt = {:.4g} s is above the single-contact critical step {:.4g} s "
-                                 "({}); lower dt or eps, or set time_step.force = true",
-                                 s.source_file, w.dt, ts.dt_critical, ts.limiting));
+    throw InputError(fmt::format("{}: time_step: dt = {:.6g} s is {:.4g} x the scheme's single-contact critical step "
+                                 "{:.6g} s ({}), above which it diverges; lower dt or eps, or set time_step.force = "
+                                 "true",
+                                 s.source_file, w.dt, w.dt / ts.dt_critical, ts.dt_critical, ts.limiting));
   if (report) report->time_step = ts;
   rebuild_pairs(w);
   return w;
