@@ -1,7 +1,8 @@
 // Stability study: stiff and extreme cases, every row a real run of the engine.
 // References: clipped restitution, Schwager and Poeschel, Granular Matter 9
 // (2007) 465, eq. 21; undamped maximum overlap v0 sqrt(m*/kn); equilibrium overlap mg/kn;
-// central difference on one oscillator stable for dt < (2/w)(sqrt(1 + zeta^2) - zeta).
+// the engine's scheme on one oscillator stable for dt < (2/w)(sqrt(1 + 4 zeta^2) - 2 zeta)
+// (world/time_step.cpp); the central difference for dt < (2/w)(sqrt(1 + zeta^2) - zeta).
 // The engine's own stability guard is the overlap / finiteness check of world/step.hpp,
 // which makes Simulation::run throw InstabilityError (run/simulation.cpp, fail_unstable).
 #include "verification/stability_study.hpp"
@@ -387,14 +388,19 @@ StabilitySection stability_step_above_critical() {
       "(zeta = 0.0935) or undamped, tangential law none. (iii) The same pair with visco-elastic friction (ks = "
       "9.6e6, mu = 0.5, nu_s = 0), both centres held on the x axis (lock_y) and a spin of 1e-3 rad/s given to one "
       "disk: the tangential spring oscillates through the spins alone, w = sqrt(4 ks/m). dt is a multiple of the "
-      "engine's dt_crit (world/time_step.cpp, printed at the start of a run): (2/w)(sqrt(1 + zeta^2) - zeta) of the "
-      "stiffest single-contact oscillator; above 1 the scene needs time_step.force = true. The engine's own scheme "
-      "has lower limits than that formula (derived in the code): the dashpot uses the velocity of eq. 2.20, which "
-      "gives w dt < 2 (sqrt(1 + 4 zeta^2) - 2 zeta), 0.912 x dt_crit at zeta = 0.0935; the tangential spring "
-      "accumulates that velocity too, which gives w dt < sqrt(2) (critical_time_step.cpp), 0.866 x dt_crit for "
-      "scene (iii).";
+      "engine's dt_crit (world/time_step.cpp, printed at the start of a run), the limit of the engine's own scheme "
+      "for the stiffest single-contact oscillator: the dashpot sees the velocity of eq. 2.20, which gives "
+      "(2/w)(sqrt(1 + 4 zeta^2) - 2 zeta) for the normal law, 0.912 x the central-difference step (2/w)(sqrt(1 + "
+      "zeta^2) - zeta) at zeta = 0.0935; the tangential spring accumulates that velocity, which gives "
+      "(sqrt(2)/w)(sqrt(1 + 2 zeta^2) - sqrt(2) zeta) (both derived in world/time_step.cpp and checked against the "
+      "eigenvalues of the one-step matrix in tests/unit/test_time_step_limits.cpp). Above 1 the scene needs "
+      "time_step.force = true, and a scene that does not set it is refused. The energy guard (run/simulation.cpp, "
+      "check_guards, every 64 steps) stops a run whose discrete energy rises, with no wall moving, above its lowest "
+      "value by more than a tenth of the kinetic plus elastic energy at two checks in a row.";
   const ContactParams damped = params(kn0, nu_n0, ks0, nu_s0);
   const ContactParams undamped = params(kn0, 0.0, ks0, 0.0);
+  const double zeta_pair = nu_n0 / (2 * std::sqrt(kn0 * 0.5 * m));
+  const double cd_over_crit = 1.0 / (scheme_limit_wdt(zeta_pair) / (2 * (std::sqrt(1 + zeta_pair * zeta_pair) - zeta_pair)));
   long long gain_step_12 = -1;
   auto crit_of = [&](const ContactParams& c, TangentialLawKind law, bool lock_y) {
     Scene s = base_scene(c, rho);
@@ -427,24 +433,26 @@ StabilitySection stability_step_above_critical() {
     row.as_expected = o.run.caught;
     sec.rows.push_back(row);
   }
-  // (ii) the pressed pair
-  {
+  // (ii) the pressed pair above dt_crit (forced): at 1.2 dt_crit, and at 1.2 x the
+  // central-difference step (the dt_crit the engine reported before it used its own scheme's)
+  for (double factor : {1.2, 1.2 * cd_over_crit}) {
     const TimeStepInfo ts = crit_of(damped, TangentialLawKind::none, false);
-    const Pressed o = pressed_pair(damped, TangentialLawKind::none, 1.2 * ts.dt_critical, true, 200000);
-    gain_step_12 = o.gain_step;
+    const Pressed o = pressed_pair(damped, TangentialLawKind::none, factor * ts.dt_critical, true, 200000);
+    if (gain_step_12 < 0) gain_step_12 = o.gain_step;
     StabilityRow row;
     row.case_name = "pressed pair";
-    row.setting = fmt::format("dt = 1.2 dt_crit = {:.3g} s ({}), zeta 0.0935", 1.2 * ts.dt_critical, ts.limiting);
+    row.setting = fmt::format("dt = {:.3g} dt_crit{} = {:.3g} s ({}), zeta 0.0935", factor,
+                              factor == 1.2 ? "" : " (1.2 x the central-difference step)", factor * ts.dt_critical,
+                              ts.limiting);
     row.measured = "energy gain; run outcome";
     row.value_text = fmt::format("E - E0 > E_osc from step {}; {}", o.gain_step,
                                  o.run.caught ? caught_text(o.run) : fmt::format("ran {} steps", o.run.steps));
-    row.reference_text = "stopped with InstabilityError";
+    row.reference_text = "stopped with InstabilityError within 1000 steps";
     fill_run(row, o.run);
-    // the contact opens and closes: each impact gains or loses energy depending on where it
-    // falls between steps, so the growth is erratic; the overlap check fires only once an
-    // impact is fast enough to reach half a radius
+    // the energy guard looks every 64 steps and needs two rises in a row: the divergence is
+    // to be stopped within 1000 steps of its onset (step 0 here)
     row.outcome = !o.run.caught ? "NOT caught" : o.run.err_step > 1000 ? "caught late" : "caught";
-    row.as_expected = o.run.caught;
+    row.as_expected = o.run.caught && o.run.err_step <= 1000;
     sec.rows.push_back(row);
   }
   {
@@ -468,31 +476,58 @@ StabilitySection stability_step_above_critical() {
     row.as_expected = !o.run.caught && drift < 0.01;
     sec.rows.push_back(row);
   }
+  // between the scheme's limit and the central-difference step (0.95 x the latter = 1.04
+  // dt_crit): the damped pair chatters around its equilibrium; a scene that does not force
+  // the step is refused, a forced one is stopped by the energy guard
+  {
+    const TimeStepInfo ts = crit_of(damped, TangentialLawKind::none, false);
+    const double factor = 0.95 * cd_over_crit;
+    StabilityRow row;
+    row.case_name = "pressed pair, step not forced";
+    row.setting = fmt::format("dt = {:.3g} dt_crit (0.95 x the central-difference step) = {:.3g} s, zeta 0.0935",
+                              factor, factor * ts.dt_critical);
+    row.measured = "scene accepted?";
+    std::string refusal;
+    try {
+      Scene s = base_scene(damped, rho);
+      s.tangential = TangentialLawKind::none;
+      s.time_step.dt = factor * ts.dt_critical;
+      s.grains.inline_grains = {grain(0, 0, radius), grain(2 * radius, 0, radius)};
+      s.stages = {stage("x", 0.0)};
+      build_world(s);
+    } catch (const InputError& e) {
+      refusal = e.what();
+    }
+    row.value_text = refusal.empty() ? "accepted" : "refused: \"" + refusal + "\"";
+    row.reference_text = "refused (above the scheme's limit, time_step.force not set)";
+    row.outcome = refusal.empty() ? "NOT refused" : "prevented";
+    row.as_expected = !refusal.empty() && refusal.find("critical step") != std::string::npos;
+    sec.rows.push_back(row);
+  }
   const double a_eq = m * gravity / kn0;  // equilibrium overlap of the pair: kn delta = m a
-  for (double factor : {0.95, 0.85}) {
+  for (double factor : {0.95 * cd_over_crit, 0.95, 0.85}) {
     const TimeStepInfo ts = crit_of(damped, TangentialLawKind::none, false);
     const long long n = 20000;
-    const Pressed o = pressed_pair(damped, TangentialLawKind::none, factor * ts.dt_critical, false, n);
-    const double zeta = nu_n0 / (2 * std::sqrt(kn0 * 0.5 * m));
-    const double scheme = scheme_limit_wdt(zeta) / std::sqrt(kn0 / (0.5 * m)) / ts.dt_critical;
+    const bool forced = factor > 1;
+    const Pressed o = pressed_pair(damped, TangentialLawKind::none, factor * ts.dt_critical, forced, n);
     StabilityRow row;
     row.case_name = "pressed pair";
-    row.setting = fmt::format("dt = {:g} dt_crit = {:.3g} s, zeta 0.0935, {} steps", factor, factor * ts.dt_critical, n);
+    row.setting = fmt::format("dt = {:.3g} dt_crit = {:.3g} s{}, zeta 0.0935, {} steps", factor,
+                              factor * ts.dt_critical, forced ? " (forced)" : "", n);
     row.measured = "final overlap [m]; max overlap";
     row.value = o.final_overlap;
     row.reference = a_eq;
     row.error = rel(o.final_overlap, a_eq);
-    row.value_text = fmt::format("{:.6g}; max {:.3g}", o.final_overlap, o.max_overlap);
-    const bool expect_stable = factor < scheme;
-    row.reference_text = fmt::format("m a/kn; scheme limit {:.3f} dt_crit: {}", scheme,
-                                     expect_stable ? "settles" : "unstable");
+    row.value_text = o.run.caught ? caught_text(o.run) : fmt::format("{:.6g}; max {:.3g}", o.final_overlap, o.max_overlap);
+    const bool expect_stable = factor < 1;
+    row.reference_text = expect_stable ? "m a/kn: settles" : "m a/kn; above the scheme's limit: chatters, caught";
     fill_run(row, o.run);
     // settled: the scheme's static equilibrium is exact, only round-off remains (1e-6 is
     // generous: the overlap is r - x with x ~ 1 mm, ulp/overlap ~ 3e-11); the transient has
     // decayed by exp(-zeta w T) < e^-300 over the run
-    const bool settled = row.error < 1e-6;
+    const bool settled = !o.run.caught && row.error < 1e-6;
     row.outcome = o.run.caught ? "caught" : settled ? "stable, settles" : "runs, chatters (not caught)";
-    row.as_expected = expect_stable ? (!o.run.caught && settled) : !settled;
+    row.as_expected = expect_stable ? settled : (o.run.caught && o.run.err_step <= 1000);
     sec.rows.push_back(row);
   }
   // (iii) the tangential spring
@@ -526,24 +561,23 @@ StabilitySection stability_step_above_critical() {
     const StabilityRow& pile = sec.rows[0];
     const StabilityRow& pile95 = sec.rows[1];
     const StabilityRow& pair = sec.rows[2];
+    const StabilityRow& pair_cd = sec.rows[3];
+    const StabilityRow& chatter = sec.rows[6];
     sec.finding = fmt::format(
         "Above dt_crit the pile is stopped after {} steps by an InstabilityError that names the step, the grain and "
-        "dt/dt_crit, not left to produce garbage. The guard is the overlap check (half a radius), not an energy "
-        "check, so three kinds of unstable run go on for long or for ever: (a) a single contact that opens and "
-        "closes (the pressed pair at 1.2 dt_crit) gains energy erratically at each impact, more than its whole "
-        "oscillation energy from step {} on, and is caught only at step {} ({:.2g} s of simulated time); (b) a "
-        "damped contact between the scheme's own limit (0.912 dt_crit) and dt_crit chatters around its "
-        "equilibrium, the clip keeping it bounded; (c) a tangential spring between 0.866 and 1 x dt_crit (in this "
-        "scene) diverges until the Coulomb cap holds it, and the contact then slips at mu Fn every step. (b) and "
-        "(c) need no time_step.force: world/time_step.cpp uses the central-difference limit (2/w)(sqrt(1 + zeta^2) "
-        "- zeta) for every oscillator, while the engine's scheme (the eq. 2.20 velocity in the dashpots and in the "
-        "tangential spring) is stable only to (2/w)(sqrt(1 + 4 zeta^2) - 2 zeta) for a dashpot and sqrt(2)/w for a "
-        "tangential spring; the rows bracket both limits as derived. Also, the single-contact dt_crit is no safe "
-        "bound in a packing: the pile at 0.95 dt_crit is caught after {} steps (see the critical_time_step case). "
-        "None of this touches the default eps = 0.02, where dt is 0.02 to 0.03 x dt_crit; it matters to a user "
-        "who raises eps or sets dt near dt_crit.",
-        pile.error_step, gain_step_12, pair.error_step, double(pair.error_step) * pair.dt,
-        pile95.error_step);
+        "dt/dt_crit. The pressed pair, whose energy passes its whole oscillation energy from step {} on, is stopped "
+        "by the energy guard at step {} at 1.2 dt_crit and at step {} at 1.2 x the central-difference step (the "
+        "engine's dt_crit before it used its own scheme's limit; under the former energy guard, five rises of 1 % in a "
+        "row of an energy that mixed time levels, this run went on until the tunnelling check stopped it at step "
+        "94528). A damped contact between the "
+        "scheme's limit and the central-difference step chatters around its equilibrium, kept bounded by the clip: "
+        "such a step is now refused unless time_step.force is set, and when forced the chatter is stopped at step "
+        "{}. The guard's energy is the one the leapfrog conserves for a linear spring, m v_(k-1/2).v_(k+1/2)/2 + k "
+        "x_k^2/2, so a stable contact shows no swing within its period, only dissipation. The single-contact dt_crit "
+        "is still no safe bound in a packing: the pile at 0.95 dt_crit is caught after {} steps (see the "
+        "critical_time_step case). None of this touches the default eps = 0.02, where dt is 0.02 to 0.03 x dt_crit; "
+        "it matters to a user who raises eps or sets dt near dt_crit.",
+        pile.error_step, gain_step_12, pair.error_step, pair_cd.error_step, chatter.error_step, pile95.error_step);
   }
   return sec;
 }
@@ -779,11 +813,11 @@ StabilitySection stability_heavy_damping() {
       "zeta = 1.5, 3, 10, clipped normal force, tangential law none, dt = 0.02 sqrt(m/kn) (and 0.005 for zeta = 10, "
       "to show the error is first order): restitution against the overdamped branch of the clipped formula. Then "
       "the step limit with heavy damping, w = sqrt(2 kn/m): the central-difference limit (2/w)(sqrt(1 + zeta^2) - "
-      "zeta), which the engine reports as dt_crit, is 0.0998/w for zeta = 10; the engine's scheme, whose dashpot "
-      "uses the velocity of eq. 2.20, is stable only to (2/w)(sqrt(1 + 4 zeta^2) - 2 zeta) = 0.0500/w (derived in "
-      "the code). Runs of the pressed pair of section 2 (a persistent contact under body forces m x 9.81 m/s^2) at "
-      "0.9 and 1.1 x the scheme's limit and at 1.5 x dt_crit, and of the collision at 1.5 x dt_crit "
-      "(time_step.force = true where above dt_crit).";
+      "zeta) is 0.0998/w for zeta = 10; the engine's scheme, whose dashpot uses the velocity of eq. 2.20, is "
+      "stable only to (2/w)(sqrt(1 + 4 zeta^2) - 2 zeta) = 0.0500/w (world/time_step.cpp), which the engine "
+      "reports as dt_crit. Runs of the pressed pair of section 2 (a persistent contact under body forces m x 9.81 "
+      "m/s^2) at 0.9 and 1.1 x the scheme's limit and at 1.5 x the central-difference step, and of the collision "
+      "at 1.5 x the central-difference step (time_step.force = true where above dt_crit).";
   for (double zeta : {1.5, 3.0, 10.0}) {
     const ContactParams c = params(kn0, 2 * zeta * std::sqrt(kn0 * ms), ks0, 0.0);
     for (double eps : zeta == 10.0 ? std::vector<double>{0.02, 0.005} : std::vector<double>{0.02}) {
@@ -803,15 +837,15 @@ StabilitySection stability_heavy_damping() {
   }
   const double zeta = 10.0;
   const ContactParams c = params(kn0, 2 * zeta * std::sqrt(kn0 * ms), ks0, 0.0);
-  const double lim_cd = critical_step_oscillator(w_pair, zeta);  // = the engine's dt_crit here
-  const double lim_scheme = scheme_limit_wdt(zeta) / w_pair;
+  const double lim_cd = critical_step_oscillator(w_pair, zeta);
+  const double lim_scheme = scheme_limit_wdt(zeta) / w_pair;  // = the engine's dt_crit here
   const double a_eq = m * gravity / kn0;
   for (double dt : {0.9 * lim_scheme, 1.1 * lim_scheme, 1.5 * lim_cd}) {
-    const Pressed o = pressed_pair(c, TangentialLawKind::none, dt, dt > lim_cd, 20000);
+    const Pressed o = pressed_pair(c, TangentialLawKind::none, dt, dt > lim_scheme, 20000);
     StabilityRow row;
     row.case_name = "pressed pair";
-    row.setting = fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit = {:.3g} x dt_crit", dt, dt / lim_scheme,
-                              dt / lim_cd);
+    row.setting = fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit (dt_crit) = {:.3g} x central difference",
+                              dt, dt / lim_scheme, dt / lim_cd);
     row.measured = "final overlap [m]; max overlap";
     row.value = o.final_overlap;
     row.reference = a_eq;
@@ -829,8 +863,8 @@ StabilitySection stability_heavy_damping() {
   {
     const Collision o = collide_pair(c, TangentialLawKind::none, 1.5 * lim_cd, true);
     StabilityRow row = collision_row(
-        fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit = 1.5 x dt_crit", 1.5 * lim_cd,
-                    1.5 * lim_cd / lim_scheme),
+        fmt::format("zeta = 10, dt = {:.3g} s = {:.3g} x scheme limit (dt_crit) = 1.5 x central difference",
+                    1.5 * lim_cd, 1.5 * lim_cd / lim_scheme),
         o);
     row.reference_text = "clipped formula; unstable: caught, or bounded?";
     row.outcome = o.run.caught ? "caught" : fmt::format("completes, e off by {:.0f} %", 100 * row.error);
@@ -841,13 +875,13 @@ StabilitySection stability_heavy_damping() {
     const StabilityRow& coll = sec.rows.back();
     sec.finding = fmt::format(
         "Overdamped collisions complete and follow the overdamped branch of the clipped formula with an error of "
-        "first order in dt, about zeta w dt. Heavy damping lowers the step limit as the theory says, but the "
-        "engine's limit is half the central-difference one that world/time_step.cpp reports as dt_crit (for "
-        "zeta >= 1; 0.91 x at the thesis zeta): between the two, a persistent contact chatters around its "
-        "equilibrium, kept bounded by the clip (the force cannot pull), and nothing stops the run - no "
-        "time_step.force is needed there. Far above (1.5 x dt_crit, forced) the pressed pair still chatters "
-        "without being caught, and a single collision completes with e = {:.3g} instead of {:.3g}: an energy gain "
-        "that no check reports. With the default eps = 0.02 the scheme is stable up to zeta ~ 17 (disk-disk).",
+        "first order in dt, about zeta w dt. Heavy damping lowers the step limit as derived: the engine's limit, "
+        "which world/time_step.cpp reports as dt_crit, is half the central-difference one for zeta >= 1 (0.91 x at "
+        "the thesis zeta). Above it (time_step.force) a persistent contact chatters around its equilibrium, kept "
+        "bounded by the clip (the force cannot pull); the rows say whether the energy guard stops it. A single "
+        "collision far above (1.5 x the central-difference step) completes with e = {:.3g} instead of {:.3g}: it "
+        "lasts fewer steps than two checks of the guard, so its energy gain is not reported. With the default eps "
+        "= 0.02 the scheme is stable up to zeta ~ 17 (disk-disk).",
         coll.value, coll.reference);
   }
   return sec;
@@ -1059,8 +1093,10 @@ void write_stability_report(const std::string& dir) {
   md << "Conventions. Thesis parameters (Table 3.2): kn = 1.2e7 N/m, ks = 9.6e6 N/m, nu_n = 41.38 kg/s, "
         "nu_s = 33.10 kg/s, mu_s = 0.5, mu_k = 0.45, rho = 2600 kg/m^3 (per metre of thickness; disks, "
         "m = rho pi r^2). dt = eps sqrt(m_min/kn) (thesis eq. 2.27). dt_crit is the engine's single-contact "
-        "critical step (world/time_step.cpp; printed at the start of every run): (2/w)(sqrt(1 + zeta^2) - zeta) "
-        "for the stiffest single-contact oscillator of the scene. Errors are relative to the reference unless the "
+        "critical step (world/time_step.cpp; printed at the start of every run): the limit of the engine's own "
+        "scheme, (2/w)(sqrt(1 + 4 zeta^2) - 2 zeta) for a normal spring-dashpot and (sqrt(2)/w)(sqrt(1 + 2 zeta^2) - "
+        "sqrt(2) zeta) for a tangential spring, for the stiffest single-contact oscillator of the scene. Errors are "
+        "relative to the reference unless the "
         "reference is 0. \"Caught\" means the run stopped with `InstabilityError`; its message is quoted under the "
         "table. Run time: wall time and CPU time of the run(s) behind the row, and the steps taken; costs are "
         "compared in CPU time, since the machine may be shared ("
@@ -1074,7 +1110,8 @@ void write_stability_report(const std::string& dir) {
                                   ? fmt::format("{:.6g}: {}", r.reference, r.reference_text)
                                   : value_cell(r.reference, r.reference_text);
       const std::string time = r.steps > 0 ? fmt::format("{:.3f} s, CPU {:.3f} s ({} steps)", r.wall_s, r.cpu_s, r.steps)
-                                            : std::string("(the runs of the row above)");
+                               : r.outcome == "prevented" ? std::string("no run (refused)")
+                                                          : std::string("(the runs of the row above)");
       md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {}{} |\n", cell(r.case_name), cell(r.setting),
                         cell(r.measured), value_cell(r.value, r.value_text), cell(ref),
                         std::isnan(r.error) ? std::string("-") : fmt::format("{:.2e}", r.error), time,

@@ -600,11 +600,27 @@ void Simulation::fail_unstable(int overlap, int not_finite) {
   const World& w = world_;
   index_t grain = -1;
   std::string cause;
+  const double ratio = w.dt / report_.time_step.dt_critical;
+  const std::string step_text = fmt::format("dt = {:.4g} s = {:.3g} x the scheme's critical step {:.4g} s ({})", w.dt,
+                                            ratio, report_.time_step.dt_critical, report_.time_step.limiting);
   if (not_finite) {
-    for (std::size_t k = 0; k < w.n_grains(); ++k)
-      if (!std::isfinite(w.g.x[k] + w.g.y[k] + w.g.omega[k])) { grain = index_t(k); break; }
-    cause = fmt::format("a position or spin is not finite; dt/dt_critical = {:.3g} (a ratio near or above 1 makes the "
-                        "scheme diverge: lower dt or eps)", w.dt / report_.time_step.dt_critical);
+    std::size_t k = 0;
+    while (k < w.n_grains() && std::isfinite(w.g.x[k] + w.g.y[k] + w.g.omega[k])) ++k;
+    grain = k < w.n_grains() ? index_t(k) : -1;
+    const double fx = grain >= 0 ? w.g.fx[k] : 0.0, fy = grain >= 0 ? w.g.fy[k] : 0.0;
+    const double tq = grain >= 0 ? w.g.torque[k] : 0.0;
+    // The state was finite when the run began (check_state_finite), so the step made the
+    // value: by a divergence of the scheme when dt is near its limit, otherwise by a force
+    // that overflowed (a stiffness, a damping or a body force out of proportion to the masses).
+    const std::string where = grain >= 0 ? fmt::format(" (force [{:.4g}, {:.4g}] N/m, torque {:.4g} N)", fx, fy, tq)
+                                         : std::string();
+    cause = ratio > 0.5
+                ? fmt::format("a position or spin is not finite{}; {}: the scheme diverged, lower dt or eps", where,
+                              step_text)
+                : fmt::format("a position or spin is not finite{}; {}, so dt is not the cause: a force overflowed or "
+                              "was not a number (a stiffness, damping, body force or wall speed out of proportion "
+                              "to the masses: kn up to {:.4g} N/m, smallest mass {:.4g} kg/m)",
+                              where, step_text, kn_max(), m_min());
   } else {
     double worst = 0;
     for (std::size_t p = 0; p < w.pairs.size(); ++p) {
@@ -616,8 +632,10 @@ void Simulation::fail_unstable(int overlap, int not_finite) {
       if (f > worst) { worst = f; grain = w.wgrain[p]; }
     }
     cause = fmt::format("an overlap reached {:.3g} of the grain radius (max_overlap_fraction = {}): an impact too fast "
-                        "for the stiffness, a wall moved too fast, or dt too large (dt/dt_critical = {:.3g})",
-                        worst, w.max_overlap_fraction, w.dt / report_.time_step.dt_critical);
+                        "for the stiffness, a wall moved too fast, or dt too large (dt/dt_critical = {:.3g}; the "
+                        "scheme's critical step {:.4g} s, {})",
+                        worst, w.max_overlap_fraction, ratio, report_.time_step.dt_critical,
+                        report_.time_step.limiting);
   }
   if (out_) { write_snapshot(); out_->flush(); }
   throw InstabilityError(fmt::format("unstable at step {} (t = {:.6g} s), grain {}: {}. The output written so far "
@@ -626,15 +644,58 @@ void Simulation::fail_unstable(int overlap, int not_finite) {
                          w.step, grain);
 }
 
+double Simulation::kn_max() const {
+  double k = 0.0;
+  for (const auto& p : world_.pair_params) k = std::max(k, p.normal.kn);
+  for (const auto& wl : world_.walls) k = std::max(k, wl.params.normal.kn);
+  return k;
+}
+
+double Simulation::m_min() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (double x : world_.g.mass) m = std::min(m, x);
+  return m;
+}
+
+// A NaN or inf in the state the run starts from (the scene's grains, a grains.file sample, a
+// checkpoint) is named here, before a step turns it into an instability with a misleading cause.
+void Simulation::check_state_finite(const std::string& when) const {
+  const World& w = world_;
+  const Grains& g = w.g;
+  const std::pair<const char*, const std::vector<double>*> fields[] = {
+      {"x", &g.x}, {"y", &g.y}, {"vx", &g.vx}, {"vy", &g.vy}, {"omega", &g.omega}, {"theta", &g.theta},
+      {"r", &g.r}, {"mass", &g.mass}, {"ax", &w.ax}, {"ay", &w.ay}, {"alpha", &w.alpha}};
+  for (const auto& [name, v] : fields)
+    for (std::size_t k = 0; k < v->size(); ++k)
+      if (!std::isfinite((*v)[k]))
+        throw InputError(fmt::format("grain {}: {} = {} {}; expected a finite number (a NaN or inf in the scene's "
+                                     "grains, the grains.file sample{} or a checkpoint)",
+                                     k, name, (*v)[k], when,
+                                     scene_.grains.snapshot_file.empty() ? std::string()
+                                                                         : " '" + scene_.grains.snapshot_file + "'"));
+  for (const auto* v : {&w.cg.ds, &w.cg.theta, &w.cw.ds, &w.cw.theta})
+    for (std::size_t p = 0; p < v->size(); ++p)
+      if (!std::isfinite((*v)[p]))
+        throw InputError(fmt::format("contact {}: a spring history is {} {}; expected a finite number (a NaN or inf in "
+                                     "a checkpoint)",
+                                     p, (*v)[p], when));
+}
+
 template <class Model>
 void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   using S = Stepper<Model>;
   World& w = world_;
   const auto t_start = clock_type::now();
   auto last_print = t_start;
-  // total planned time, for the ETA (stages with a quantity end count their max or duration)
-  double planned = 0;
-  for (const auto& st : scene_.stages) planned += st.end.quantity.empty() ? st.end.duration : std::max(st.end.duration, st.end.max_duration);
+  // Each stage's longest duration, for the ETA: its duration, or with a quantity end its
+  // max_duration; a stage that ends on a quantity with no max_duration, or on its program's
+  // own test alone, has none (< 0), and the ETA then covers the current stage only, or is unknown.
+  std::vector<double> stage_bound;
+  for (std::size_t k = 0; k < scene_.stages.size(); ++k) {
+    const EndCondition& e = scene_.stages[k].end;
+    const bool program_only = k < hooks_.size() && hooks_[k].done && e.quantity.empty() && e.duration <= 0;
+    stage_bound.push_back(program_only ? -1.0 : e.quantity.empty() ? e.duration : e.max_duration > 0 ? e.max_duration : -1.0);
+  }
   const long long snap_every =
       scene_.output.snapshot_every > 0 ? steps_of(scene_.output.snapshot_every, w.dt, "output.snapshot_every") : 0;
   const long long step0 = w.step;
@@ -697,8 +758,19 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
         if (el > 3.0 && std::chrono::duration<double>(now - last_print).count() > 2.0) {
           last_print = now;
           const double sps = double(w.step - step0) / el;
-          const double eta = planned > w.t ? (planned - w.t) / w.dt / sps : 0.0;
-          fmt::print(stderr, "\r  t = {:.5g} s  stage {}/{}  {:.3g} steps/s  ETA {:.0f} s   ", w.t, stage_ + 1,
+          // the rest of the current stage and of the later ones, as far as they are bounded
+          const std::size_t k0 = std::size_t(stage_);
+          double left = stage_bound[k0] - double(w.step - stage_start_step_) * w.dt;
+          bool later_known = true;
+          for (std::size_t k = k0 + 1; k < stage_bound.size(); ++k) {
+            later_known = later_known && stage_bound[k] >= 0;
+            left += later_known ? stage_bound[k] : 0.0;
+          }
+          const std::string eta =
+              stage_bound[k0] < 0 ? std::string("ETA unknown (the stage ends on a condition with no max_duration)")
+                                  : fmt::format("ETA {:.0f} s{}", std::max(0.0, left) / w.dt / sps,
+                                                later_known ? "" : " for this stage (a later one has no bound)");
+          fmt::print(stderr, "\r  t = {:.5g} s  stage {}/{}  {:.3g} steps/s  {}   ", w.t, stage_ + 1,
                      scene_.stages.size(), sps, eta);
         }
       }
@@ -727,12 +799,50 @@ void Simulation::finish_output(bool complete) {
   lock_.release();
 }
 
+// The energy the leapfrog keeps, at the step whose forces were just used (t_k): for a linear
+// spring x'' = -w^2 x the scheme conserves v_{k-1/2} v_{k+1/2} + w^2 x_k^2 exactly (not
+// (v_k)^2 + w^2 x_k^2, which swings within each period by O((w dt)^2) and more near the
+// limit), and the body forces' potential at x_k. So the kinetic part is m v_{k-1/2}.v_{k+1/2}/2
+// with v_{k-1/2} = v_{k+1/2} - a_k dt, and positions are taken back to x_k = x_{k+1} - v_{k+1/2} dt.
+// The elastic part is the contacts' springs as last evaluated (at x_k): normal, tangential and
+// the rolling spring, k_r theta^2 / 2 with k_r = stiffness ks r_eff^2
+// (contact/rolling_shifted_normal.hpp). `scale` is the plain kinetic plus elastic energy.
+Simulation::GuardEnergy Simulation::guard_energy() const {
+  const World& w = world_;
+  const Grains& g = w.g;
+  const double dt = w.dt;
+  const bool body = !w.body_ax.empty();
+  double kin = 0.0, plain = 0.0, pot = 0.0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double vx = g.vx[k], vy = g.vy[k], om = g.omega[k];
+    const double vxm = vx - w.ax[k] * dt, vym = vy - w.ay[k] * dt, omm = om - w.alpha[k] * dt;
+    kin += 0.5 * g.mass[k] * (vx * vxm + vy * vym) + 0.5 * g.inertia[k] * om * omm;
+    plain += 0.5 * g.mass[k] * (vx * vx + vy * vy) + 0.5 * g.inertia[k] * om * om;
+    if (body) pot -= g.mass[k] * (w.body_ax[k] * (g.x[k] - vx * dt) + w.body_ay[k] * (g.y[k] - vy * dt));
+  }
+  double el = w.elastic_energy();
+  if (w.rolling == RollingLawKind::shifted_normal) {
+    for (std::size_t p = 0; p < w.pairs.size() && p < w.cg.theta.size(); ++p) {
+      const double ri = g.r[w.pairs.i[p]], rj = g.r[w.pairs.j[p]], re = ri * rj / (ri + rj);
+      const ContactParams& c = w.params(w.pairs.i[p], w.pairs.j[p]);
+      el += 0.5 * c.rolling.stiffness * c.tangential.ks * re * re * w.cg.theta[p] * w.cg.theta[p];
+    }
+    for (std::size_t p = 0; p < w.wgrain.size() && p < w.cw.theta.size(); ++p) {
+      const double re = g.r[w.wgrain[p]];
+      const ContactParams& c = w.walls[w.wwall[p]].params;
+      el += 0.5 * c.rolling.stiffness * c.tangential.ks * re * re * w.cw.theta[p] * w.cw.theta[p];
+    }
+  }
+  return {kin + el + pot, plain + el};
+}
+
 // Cheap checks at every guard_every-th step, outside the step itself (world/step.hpp):
 //  - tunnelling: a grain that moved more than max_step_move_fraction of the smallest radius
 //    per step since the last check would cross a contact between two force evaluations;
 //  - a non-finite position or spin, reported as such (the step's own flag names dt);
-//  - energy: kinetic plus elastic energy growing by more than 1 % per check, five checks in
-//    a row, with no wall doing work and no body force, is the scheme diverging
+//  - energy: the leapfrog's discrete energy (guard_energy) rising above its lowest value by
+//    more than a tenth of the grains' kinetic plus elastic energy, two checks in a row, with
+//    no wall moving and no driven grain, is the scheme diverging
 //    (reports/verification/stability.md: a pressed pair above its stable step).
 void Simulation::check_guards() {
   const World& w = world_;
@@ -776,25 +886,41 @@ void Simulation::check_guards() {
   for (std::size_t k = 0; k < n && !external; ++k)  // a grain driven at a set velocity does work too
     external = ((g.inv_mx[k] == 0 || g.inv_my[k] == 0) && (g.vx[k] != 0 || g.vy[k] != 0)) ||
                (g.inv_i[k] == 0 && g.omega[k] != 0);
-  if (!external) {
-    // a rise of the total beyond 1 % of the kinetic plus elastic energy, five checks in a
-    // row (a falling grain's measured energy drifts by less: m g^2 dt^2 per step)
-    const double ke = w.kinetic_energy() + w.elastic_energy();
-    const double e = ke + w.potential_energy();
-    if (guard_step_ >= 0 && e - guard_energy_ > 0.01 * ke + 1e-12 * std::abs(e)) ++guard_rises_;
-    else guard_rises_ = 0;
-    if (guard_rises_ >= 5) {
-      if (out_) write_snapshot();
-      throw InstabilityError(fmt::format("unstable at step {} (t = {:.6g} s): the grains' energy (kinetic, elastic "
-                                         "and potential) rose {} checks in a row ({} steps apart) to {:.4g} J/m with no "
-                                         "wall moving and no driven grain: the scheme diverges. dt/dt_critical = {:.3g} ({}); lower dt or "
-                                         "eps (the scheme's own limits are below dt_critical, "
-                                         "reports/verification/stability.md)",
-                                         w.step, w.t, guard_rises_, opt_.guard_every, e,
-                                         w.dt / report_.time_step.dt_critical, report_.time_step.limiting),
-                             w.step, -1);
+  if (external) {
+    guard_energy_set_ = false;  // a new reference once the work stops
+  } else {
+    const GuardEnergy ge = guard_energy();
+    if (!guard_energy_set_ || ge.e < guard_energy_) {
+      guard_energy_ = ge.e;
+      guard_energy_set_ = true;
     }
-    guard_energy_ = e;
+    // A rise above the lowest energy seen of more than a tenth of the grains' present kinetic
+    // plus elastic energy, at two checks in a row. The discrete energy is exact for linear
+    // springs and body forces, so a stable run only loses it (dissipation) or moves it by the
+    // scheme's error where contacts open and close, O((w dt)^2) of a contact's energy; an
+    // unstable mode grows by a factor per step, so its energy passes any fraction of itself
+    // within a few checks. The round-off floor: 1e-12 of the energies compared.
+    const double rise = ge.e - guard_energy_;
+    if (rise > 0.1 * ge.scale + 1e-12 * (std::abs(ge.e) + std::abs(guard_energy_))) ++guard_rises_;
+    else guard_rises_ = 0;
+    if (guard_rises_ >= 2) {
+      if (out_) write_snapshot();
+      const double ratio = w.dt / report_.time_step.dt_critical;
+      throw InstabilityError(
+          fmt::format("unstable at step {} (t = {:.6g} s): the grains' energy (kinetic, elastic and potential, "
+                      "{:.4g} J/m) rose {:.3g} J/m above its lowest value with no wall moving and no driven grain, "
+                      "{:.3g} times their kinetic plus elastic energy: the scheme diverges. dt = {:.4g} s = {:.3g} x "
+                      "the scheme's critical step {:.4g} s ({}){}",
+                      w.step, w.t, ge.e, rise, rise / ge.scale, w.dt, ratio, report_.time_step.dt_critical,
+                      report_.time_step.limiting,
+                      ratio > 1 ? "; dt is above it (time_step.force): lower dt or eps"
+                      : ratio > 0.3
+                          ? "; a packing is stiffer than one contact (a grain pressed from several sides): lower dt "
+                            "or eps"
+                          : "; far below it, so look for a stiffness or damping out of proportion to the masses, or a "
+                            "contact law's parameters (nu_n, nu_s, the rolling dashpot)"),
+          w.step, -1);
+    }
   }
   guard_x_.assign(g.x.begin(), g.x.end());
   guard_y_.assign(g.y.begin(), g.y.end());
@@ -806,9 +932,15 @@ RunSummary Simulation::run(const StepHook& hook) {
   if (!opt_.quiet) {
     fmt::print(stderr, "dem2d {}: {} grains, {} walls, {} stages; neighbour search: {}\n", DEM2D_VERSION,
                world_.n_grains(), world_.walls.size(), scene_.stages.size(), report_.neighbour);
-    fmt::print(stderr, "dt = {:.4g} s = {:.3g} x the single-contact critical step {:.4g} s ({})\n", world_.dt,
-               world_.dt / report_.time_step.dt_critical, report_.time_step.dt_critical, report_.time_step.limiting);
+    const double ratio = world_.dt / report_.time_step.dt_critical;
+    fmt::print(stderr, "dt = {:.6g} s = {:.3g} x the scheme's single-contact critical step {:.6g} s ({})\n", world_.dt,
+               ratio, report_.time_step.dt_critical, report_.time_step.limiting);
+    if (ratio > 1)
+      fmt::print(stderr, "warning: dt is above the critical step (time_step.force = true): a contact of that kind "
+                         "diverges; the guards stop the run when they see it\n");
   }
+  check_state_finite(world_.step > 0 ? fmt::format("when the run resumes at step {}", world_.step)
+                                      : std::string("at the start of the run"));
   const auto t0 = clock_type::now();
   const long long s0 = world_.step;
   try {

@@ -83,12 +83,20 @@ class Simulation {
   void load_checkpoint(h5::File& f);
   std::uint64_t inputs_hash() const;
   void check_guards();
+  struct GuardEnergy {
+    double e = 0.0;      // the scheme's discrete energy at t_k (kinetic, elastic, potential)
+    double scale = 0.0;  // kinetic plus elastic energy
+  };
+  GuardEnergy guard_energy() const;
   void check_disk_space();
   void finish_output(bool complete);
   template <class Model> void run_stages(RunSummary& sum, const StepHook& hook);
   bool stage_done(const StageSpec& st) const;
   double quantity(const std::string& name) const;
   [[noreturn]] void fail_unstable(int overlap, int not_finite);
+  void check_state_finite(const std::string& when) const;
+  double kn_max() const;  // the largest normal stiffness of the scene
+  double m_min() const;   // the smallest grain mass
 
   Scene scene_;
   RunOptions opt_;
@@ -102,7 +110,8 @@ class Simulation {
   std::vector<long long> stage_steps_;  // steps of each stage with a fixed duration (step_count.hpp)
   long long guard_step_ = -1;     // last step the guards looked at, and what they saw then
   std::vector<double> guard_x_, guard_y_;
-  double guard_energy_ = -1.0;
+  double guard_energy_ = 0.0;    // the lowest guard_energy() seen since the check is on
+  bool guard_energy_set_ = false;
   int guard_rises_ = 0;
   double energy0_ = 0.0;
   bool energy0_set_ = false;

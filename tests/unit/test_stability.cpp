@@ -13,9 +13,11 @@ BOOST_AUTO_TEST_SUITE(stability)
 
 BOOST_AUTO_TEST_CASE(step_above_critical_is_caught_with_step_and_grain) {
   const StabilitySection sec = stability_step_above_critical();
-  // rows: pile at 1.2 and 0.95 dt_crit, pressed pair at 1.2, undamped pair at 0.95, damped
-  // pair at 0.95 and 0.85, pair with friction at 0.85 and 0.9 (stability_study.cpp)
-  BOOST_REQUIRE(sec.rows.size() == 8u);
+  // rows: pile at 1.2 and 0.95 dt_crit, pressed pair at 1.2 dt_crit and at 1.2 x the
+  // central-difference step, undamped pair at 0.95, the damped pair at 0.95 x the
+  // central-difference step unforced (refused) and forced, damped pair at 0.95 and 0.85, pair
+  // with friction at 0.85 and 0.9 (stability_study.cpp)
+  BOOST_REQUIRE(sec.rows.size() == 11u);
   const StabilityRow& above = sec.rows[0];  // the pile of 100 disks at dt = 1.2 dt_crit
   BOOST_TEST(above.setting.find("dt = 1.2 dt_crit") != std::string::npos, above.setting);
   BOOST_TEST(above.outcome == "caught");
@@ -24,17 +26,23 @@ BOOST_AUTO_TEST_CASE(step_above_critical_is_caught_with_step_and_grain) {
   BOOST_TEST(above.message.find(fmt::format("step {}", above.error_step)) != std::string::npos, above.message);
   BOOST_TEST(above.message.find(fmt::format("grain {}", above.error_grain)) != std::string::npos, above.message);
   BOOST_TEST(above.message.find("dt/dt_critical = 1.2") != std::string::npos, above.message);
-  // the pressed pair at 1.2 dt_crit is caught too (late: its contact opens and closes)
-  BOOST_TEST(sec.rows[2].error_step > 0);
-  BOOST_TEST(sec.rows[2].message.find(fmt::format("step {}", sec.rows[2].error_step)) != std::string::npos);
+  // the pressed pair above the scheme's limit is stopped by the energy guard within 1000
+  // steps of the onset (step 0), its message naming the step and the scheme's limit
+  for (int k : {2, 3, 6}) {
+    BOOST_TEST(sec.rows[k].outcome == "caught", sec.rows[k].setting << ": " << sec.rows[k].value_text);
+    BOOST_TEST((sec.rows[k].error_step > 0 && sec.rows[k].error_step <= 1000), sec.rows[k].error_step);
+    BOOST_TEST(sec.rows[k].message.find(fmt::format("step {}", sec.rows[k].error_step)) != std::string::npos);
+    BOOST_TEST(sec.rows[k].message.find("the scheme's critical step") != std::string::npos, sec.rows[k].message);
+  }
   // just below: the undamped pair keeps its energy (drift < 1 % of the oscillation energy,
-  // the row's own bound) and the damped pair, below the scheme's damped limit, settles to
-  // m a/kn (round-off only: 1e-6)
-  BOOST_TEST(sec.rows[3].outcome == "stable, bounded");
-  BOOST_TEST(sec.rows[3].error < 0.01);
-  BOOST_TEST(sec.rows[5].outcome == "stable, settles");
-  BOOST_TEST(sec.rows[5].error < 1e-6);
-  BOOST_TEST(sec.rows[6].outcome == "stable");  // tangential spring below 0.866 dt_crit
+  // the row's own bound) and the damped pair settles to m a/kn (round-off only: 1e-6)
+  BOOST_TEST(sec.rows[4].outcome == "stable, bounded");
+  BOOST_TEST(sec.rows[4].error < 0.01);
+  BOOST_TEST(sec.rows[5].outcome == "prevented", sec.rows[5].value_text);  // above the limit, not forced
+  BOOST_TEST(sec.rows[7].outcome == "stable, settles", sec.rows[7].value_text);
+  BOOST_TEST(sec.rows[7].error < 1e-6);
+  BOOST_TEST(sec.rows[8].outcome == "stable, settles");
+  BOOST_TEST(sec.rows[9].outcome == "stable");  // tangential spring below its limit
 }
 
 BOOST_AUTO_TEST_CASE(fast_impact_is_caught_and_slow_one_matches_the_formula) {
