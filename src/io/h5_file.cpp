@@ -629,6 +629,13 @@ std::vector<std::size_t> File::dims(const std::string& path) const {
   return std::vector<std::size_t>(ds_info.dims.begin(), ds_info.dims.end());
 }
 
+std::string File::type_class(const std::string& path) const {
+  const std::string p = norm(path);
+  flush_series_if_buffered_(p);
+  DEM2D_OPEN_DATASET(ds, p);
+  return class_name(ds_info.cls);
+}
+
 // ------------------------------------------------------------------ time series
 
 void File::series_create(const std::string& path, const std::vector<std::string>& columns) {

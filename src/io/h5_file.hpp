@@ -83,6 +83,8 @@ class File {
   std::vector<double> read_doubles(const std::string& path) const;     // any numeric type
   std::vector<std::int64_t> read_ints(const std::string& path) const;  // integer types only
   std::vector<std::size_t> dims(const std::string& path) const;
+  // The dataset's type class, as a message names it: "an integer", "a float", "a string"...
+  std::string type_class(const std::string& path) const;
 
   // --- appendable time series: 2D double dataset [rows x ncols], unlimited rows, chunked,
   // string attribute "columns" = "t,x,y". Rows are buffered in memory and written in blocks

@@ -292,7 +292,7 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
 
 // The checkpoint group to resume from, after every check that can be made before the state
 // is touched: a completion mark whose checksum matches, the inputs it was made from, every
-// dataset's shape against the one this scene's world writes, indices in range, and no more
+// dataset's shape and type class against those this scene's world writes, indices in range, and no more
 // series rows or snapshots counted than the file holds (docs/running.md, "Resume").
 std::string Simulation::verified_checkpoint(h5::File& f) {
   const std::string file = f.path();
@@ -353,6 +353,12 @@ std::string Simulation::verified_checkpoint(h5::File& f) {
     const std::string sp = c + "/" + d;
     if (!f.exists(sp)) throw InputError(fmt::format("'{}': the checkpoint has no dataset '{}'", file, sp));
     const auto ds = f.dims(sp), dr = ref.dims("/ref/" + d);
+    // a float where an integer belongs (or the reverse) of the right length would be read
+    // through a conversion and resumed as another state
+    const std::string tf = f.type_class(sp), tr = ref.type_class("/ref/" + d);
+    if (tf != tr)
+      throw InputError(fmt::format("'{}': dataset '{}' is {}, expected {} (the type this scene's checkpoint writes)",
+                                   file, sp, tf, tr));
     const bool per_pair = d.rfind("pair_", 0) == 0 && d != "pair_params";
     const bool per_wall_contact = d.rfind("wall_", 0) == 0;
     if (per_pair || per_wall_contact) {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -178,6 +179,41 @@ std::vector<std::pair<std::string, std::vector<double>>> good_sample(int n) {
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+
+// The checksum a checkpoint group carries (run/simulation.cpp, group_checksum): FNV-1a over
+// every attribute but the checksum and every dataset, by name and value. A mutated checkpoint
+// is signed again with it, so that the checks behind the checksum are reached; an unmutated
+// re-signed checkpoint must resume (the control: it fails if the two checksums part ways).
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  return h;
+}
+void sign_checkpoint(h5::File& f, const std::string& c) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& a : f.attr_names(c)) {
+    if (a == "checksum") continue;
+    h = fnv(h, a.data(), a.size());
+    std::vector<double> v;
+    try {
+      v = f.attr_doubles(c, a);
+    } catch (const InputError&) {
+      const std::string t = f.attr_string(c, a);
+      h = fnv(h, t.data(), t.size());
+      continue;
+    }
+    h = fnv(h, v.data(), v.size() * sizeof(double));
+  }
+  for (const auto& d : f.children(c)) {
+    h = fnv(h, d.data(), d.size());
+    const auto v = f.read_doubles(c + "/" + d);
+    const std::size_t n = v.size();
+    h = fnv(h, &n, sizeof n);
+    h = fnv(h, v.data(), v.size() * sizeof(double));
+  }
+  f.set_attr(c, "checksum", fmt::format("{:016x}", h));
 }
 
 }  // namespace
@@ -374,7 +410,11 @@ BOOST_AUTO_TEST_CASE(kill_minus_nine_during_checkpoints_never_resumes_wrongly) {
     if (!fs::exists(file)) { ++no_file; continue; }
     o = run({"run", "--resume", file, "--quiet"}, d);
     BOOST_TEST(!o.signalled, "trial " << k << " resume: signal " << o.sig);
-    if (o.code == 2) { ++refused; continue; }
+    if (o.code == 2) {  // refused: with a message that names the file and the reason
+      BOOST_TEST(o.text.find(file) != std::string::npos, "trial " << k << ": refusal without the file: " << o.text);
+      ++refused;
+      continue;
+    }
     BOOST_TEST(o.code == 0, "trial " << k << ": resume exit " << o.code << ": " << o.text);
     if (o.code != 0) continue;
     BOOST_TEST(fs::exists(trial), "trial " << k << ": the resumed .partial is renamed when it ends");
@@ -388,6 +428,95 @@ BOOST_AUTO_TEST_CASE(kill_minus_nine_during_checkpoints_never_resumes_wrongly) {
                                  resumed_same, refused, no_file, diverged));
   BOOST_TEST(diverged == 0);
   BOOST_TEST(resumed_same >= 5);
+  fs::remove_all(d);
+}
+
+
+// Direct mutations of a checkpoint group (lengths, NaN and inf, indices, dataset and attribute
+// types, a missing dataset), each signed again so that the checks behind the checksum are reached,
+// and one left unsigned: every resume is refused with exit 2 and a message naming what is
+// wrong, never a signal, never a run. The unmutated, re-signed checkpoint resumes (control).
+BOOST_AUTO_TEST_CASE(mutated_checkpoints_are_refused_never_a_signal) {
+  if (exe().empty()) return;
+  const fs::path d = scratch("ckfuzz");
+  const std::string base = (d / "base.h5").string();
+  write_text(d / "base.toml", pile_scene(grid_grains(6, 4), base, 0.04, 1e-2));
+  Outcome o = run({"run", (d / "base.toml").string(), "--quiet"}, d);
+  BOOST_REQUIRE_MESSAGE(o.code == 0, o.text);
+  {  // its last checkpoint, as if the run had been killed after writing it
+    auto f = h5::File::open_rw(base);
+    f.set_attr("/", "complete", 0LL);
+  }
+  const std::string c = "/checkpoint";
+  struct Mutation {
+    std::string name, expect;  // expect: a piece of the message
+    std::function<void(h5::File&)> apply;
+    bool sign = true;
+  };
+  auto doubles = [&](h5::File& f, const std::string& ds) { return f.read_doubles(c + "/" + ds); };
+  auto replace = [&](h5::File& f, const std::string& ds, const std::vector<double>& v) {
+    f.remove(c + "/" + ds);
+    f.write(c + "/" + ds, v);
+  };
+  const std::vector<Mutation> mutations = {
+      {"control", "", [](h5::File&) {}},
+      {"x one value short", "x", [&](h5::File& f) { auto v = doubles(f, "x"); v.pop_back(); replace(f, "x", v); }},
+      {"vy one value long", "vy", [&](h5::File& f) { auto v = doubles(f, "vy"); v.push_back(0.0); replace(f, "vy", v); }},
+      {"NaN in vx", "vx = nan", [&](h5::File& f) { auto v = doubles(f, "vx"); v[3] = std::nan(""); replace(f, "vx", v); }},
+      {"inf in omega", "omega = inf",
+       [&](h5::File& f) { auto v = doubles(f, "omega"); v[5] = INFINITY; replace(f, "omega", v); }},
+      {"NaN in a spring history", "spring history",
+       [&](h5::File& f) {
+         auto v = doubles(f, "pair_ds");
+         BOOST_REQUIRE(!v.empty());  // the pile has settled into contacts
+         v[0] = std::nan("");
+         replace(f, "pair_ds", v);
+       }},
+      {"pair index out of range", "pair_j",
+       [&](h5::File& f) {
+         auto v = f.read_ints(c + "/pair_j");
+         std::vector<std::int32_t> w(v.begin(), v.end());
+         BOOST_REQUIRE(!w.empty());
+         w[0] = 1000;
+         f.remove(c + "/pair_j");
+         f.write(c + "/pair_j", w);
+       }},
+      {"x as integers", "/checkpoint/x' is an integer, expected a float",
+       [&](h5::File& f) {  // the right length, the wrong type: read through a conversion it would resume
+         const auto v = doubles(f, "x");
+         std::vector<std::int64_t> w;
+         for (double x : v) w.push_back(std::int64_t(std::lround(x * 100)));
+         f.remove(c + "/x");
+         f.write(c + "/x", w);
+       }},
+      {"pair_i as floats", "/checkpoint/pair_i' is a float, expected an integer",
+       [&](h5::File& f) { auto v = doubles(f, "pair_i"); replace(f, "pair_i", v); }},
+      {"no ay", "ay", [&](h5::File& f) { f.remove(c + "/ay"); }},
+      {"step as text", "step", [&](h5::File& f) { f.set_attr(c, "step", std::string("many")); }},
+      {"probe_rows too long", "probe_rows", [&](h5::File& f) { f.set_attr(c, "probe_rows", std::vector<double>{1, 2, 3}); }},
+      {"negative step", "step", [&](h5::File& f) { f.set_attr(c, "step", -5LL); }},
+      {"unsigned change", "checksum", [&](h5::File& f) { auto v = doubles(f, "x"); v[0] += 1e-9; replace(f, "x", v); }, false},
+  };
+  for (const auto& m : mutations) {
+    const std::string file = (d / "mutated.h5").string();
+    fs::copy_file(base, file, fs::copy_options::overwrite_existing);
+    {
+      auto f = h5::File::open_rw(file);
+      if (!f.exists(c)) BOOST_FAIL("the interrupted run has no " << c);
+      m.apply(f);
+      if (m.sign) sign_checkpoint(f, c);
+    }
+    o = run({"run", "--resume", file, "--quiet"}, d);
+    BOOST_TEST(!o.signalled, m.name << ": signal " << o.sig << "\n" << o.text);
+    BOOST_TEST(!o.timed_out, m.name);
+    if (m.name == "control") {
+      BOOST_TEST(o.code == 0, "control: the re-signed, unmutated checkpoint must resume: " << o.text);
+      continue;
+    }
+    BOOST_TEST(o.code == 2, m.name << ": exit " << o.code << "\n" << o.text);
+    BOOST_TEST(o.text.find(m.expect) != std::string::npos, m.name << ": the message does not name '" << m.expect
+                                                                  << "': " << o.text);
+  }
   fs::remove_all(d);
 }
 
