@@ -39,6 +39,14 @@ message(STATUS "dem2d: -march=${DEM2D_ARCH}")
 # GCC notes that a 32-byte vector (vdouble4, core/simd.hpp) passed by value has another ABI
 # without AVX; every such function is inline in one build, so the note is noise.
 add_compile_options(-Wno-psabi)
+# Address and undefined-behaviour sanitizers (tools/ci/sanitize_test.sh builds the unit tests
+# and the command with them in a build of its own): every report is an error, and -O1 (after
+# the Release -O3 on the command line, so it wins) keeps the stack traces whole.
+option(DEM2D_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(DEM2D_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
