@@ -89,6 +89,7 @@ void draw_figures(const StudyResult& R) {
   write_rows(R.cycle, out + "/oedometer_cycle_100kPa.tsv");
   write_rows(R.cycle_slow, out + "/oedometer_cycle_100kPa_half_rate.tsv");
   write_rows(R.cycles3, out + "/oedometer_three_cycles_200kPa.tsv");
+  write_rows(R.cycle_rough, out + "/oedometer_cycle_100kPa_rough_plates.tsv");
 
   // Fig. 4.4
   {

@@ -8,6 +8,7 @@
 #include "validation/study/sample_cache.hpp"
 
 #include <fmt/format.h>
+#include <gsl/gsl_fit.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -98,6 +99,17 @@ double leg_mean(const TestResult& t, int leg, double lo, double hi, F get) {
 }
 double k0_of(const Row& r) { return r.k0; }
 
+// dK0 / d sigma_v over the loading rows of leg 0 with sigma_v in [lo, hi], least squares [1/Pa].
+double leg0_slope(const TestResult& t, double lo, double hi) {
+  std::vector<double> x, y;
+  for (const auto& r : t.rows)
+    if (r.leg == 0 && r.syy >= lo && r.syy <= hi) { x.push_back(r.syy); y.push_back(r.k0); }
+  if (x.size() < 3) return no_value;
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  return c1;
+}
+
 const Row& last_row_of_leg(const TestResult& t, int leg) {
   const Row* out = &t.rows.front();
   for (const auto& r : t.rows)
@@ -182,6 +194,11 @@ study::Report run(const Options& opt) {
     for (int k = 0; k < 3; ++k) { p.push_back(R.sigma_max_b); p.push_back(s0); }
     jobs.push_back({base_spec("three_cycles_200kPa", p, rate, 2 * rec), 6 * 190e3 / rate});
   }
+  {
+    TestSpec r = base_spec("cycle_100kPa_rough_plates", {s0, R.sigma_max_a, s0}, rate, rec);
+    r.rough_plates = true;
+    jobs.push_back({r, 2 * 90e3 / rate});
+  }
   std::vector<TestResult> res = study::run_pool<TestResult>(
       jobs, opt.jobs, [](const Job& j) { return j.cost; },
       [&](const Job& j) {
@@ -193,9 +210,11 @@ study::Report run(const Options& opt) {
   R.cycle = std::move(res[0]);
   R.cycle_slow = std::move(res[1]);
   R.cycles3 = std::move(res[2]);
+  R.cycle_rough = std::move(res[3]);
 
   // --- reductions
-  const CycleNumbers a = cycle_numbers(R.cycle), slow = cycle_numbers(R.cycle_slow);
+  const CycleNumbers a = cycle_numbers(R.cycle), slow = cycle_numbers(R.cycle_slow), rough = cycle_numbers(R.cycle_rough);
+  const double plateau_slope = leg0_slope(R.cycle, plateau_lo, plateau_hi) * 100e3;  // per 100 kPa
   {
     std::vector<double> ocr, k0;
     fit_points(R.cycle, R.fit_from, ocr, k0);
@@ -241,6 +260,8 @@ study::Report run(const Options& opt) {
   m.push_back({"k0_start", R.cycle.initial.k0, 1.0, "-", "at rest at 10 kPa, friction on (thesis: K0 = 1)"});
   m.push_back({"k0_plateau", a.k0_plateau, jaky30, "-",
                "mean over 50-100 kPa on loading; thesis: slightly below Jaky 1 - sin 30 = 0.5"});
+  m.push_back({"k0_plateau_slope", plateau_slope, no_value, "per 100 kPa",
+               "dK0/d sigma_v over 50-100 kPa on loading (thesis: a slight rise)"});
   m.push_back({"k0_plateau_minus_jaky30", a.k0_plateau - jaky30, no_value, "-", "< 0: below Jaky"});
   m.push_back({"k0_plateau_jaky_own_phi", mayne_kulhawy(R.phi_own, 1.0), no_value, "-",
                fmt::format("1 - sin phi with phi = {:.2f} deg of the biaxial study", R.phi_own)});
@@ -287,6 +308,10 @@ study::Report run(const Options& opt) {
   m.push_back({"rate_check_k0_end_diff", slow.k0_end - a.k0_end, no_value, "-", "same, end of unloading"});
   m.push_back({"rate_check_k0_unload_50kPa_diff", slow.k0_unload_50 - a.k0_unload_50, no_value, "-", "same, 50 kPa unloading"});
   m.push_back({"rate_check_F_end_diff", slow.f_end - a.f_end, no_value, "-", "same, F at rest after the cycle"});
+  m.push_back({"rough_plates_k0_plateau_diff", rough.k0_plateau - a.k0_plateau, no_value, "-",
+               "plate and bottom with the grains' friction minus smooth"});
+  m.push_back({"rough_plates_k0_end_diff", rough.k0_end - a.k0_end, no_value, "-", "same, end of unloading"});
+  m.push_back({"rough_plates_F_end_diff", rough.f_end - a.f_end, no_value, "-", "same, F at rest after the cycle"});
   m.push_back({"wall_vs_lw_k0", a.lw_wall_k0, no_value, "-", "mean |K0(walls) - K0(Love-Weber)| over the rows of (a)"});
   m.push_back({"wall_vs_lw_sigma_v", 100 * a.lw_wall_sv, no_value, "%", "mean |plate and bottom - sigma_yy| / sigma_yy"});
   m.push_back({"inertial_number_mean", a.inertial_mean, no_value, "-", "plate, path (a)"});
@@ -324,6 +349,8 @@ study::Report run(const Options& opt) {
                 false});
   cs.push_back({"unloading_k0_third_cycle_largest", un50[2] > std::max(un50[0], un50[1]),
                 fmt::format("unloading K0 at 50 kPa: {:.3f}, {:.3f}, {:.3f}", un50[0], un50[1], un50[2]), false});
+  cs.push_back({"k0_plateau_slight_rise", plateau_slope > 0,
+                fmt::format("dK0/d sigma_v over 50-100 kPa: {:+.4f} per 100 kPa (thesis: a slight rise)", plateau_slope), false});
   cs.push_back({"F_start_about_1", std::abs(R.cycle.initial.anisotropy - 1) <= 0.1,
                 fmt::format("F = {:.3f} before loading (need within 0.1 of 1)", R.cycle.initial.anisotropy), false});
   cs.push_back({"F_end_above_1", a.f_end > 1, fmt::format("F = {:.3f} at rest after the cycle (thesis: > 1)", a.f_end), false});
@@ -384,7 +411,7 @@ study::Report run(const Options& opt) {
       "Cell (thesis 4.3.1, Fig. 4.3): the walls of the preparation at their final places; left, right and bottom fixed, "
       "the top a rigid plate servo-controlled to the target vertical stress (gain as the biaxial study, speed capped at an "
       "inertial number of 1e-3 at 10 kPa). All four walls smooth (Table 3.3 stiffness and damping, mu = 0, no rolling "
-      "resistance): the thesis makes the side walls smooth; the plate and bottom are our choice. Grains: Table 3.3, "
+      "resistance): the thesis makes the side walls smooth; the plate and bottom are our choice, and a sensitivity run of (a) gives them the grains' friction (mu_s 0.5, mu_k 0.4). Grains: Table 3.3, "
       "stick-slip (mu_s = 0.5, mu_k = 0.4), shifted-normal rolling resistance psi = 0.5 (eq. 4.5-4.6), dt = 0.1 sqrt(m_min / kn) = "
       "{:.3g} s. Friction is switched on and the sample brought to rest under the plate at 10 kPa (plate within 1 %, "
       "unbalanced force ratio below 1e-3) before the first loading; after the path it is brought to rest again at 10 kPa.\n\n"
@@ -421,25 +448,50 @@ study::Report run(const Options& opt) {
       "- **Figs. 4.8-4.9** (`fig_4_8a/b_rose_contacts_*.png`, `fig_4_9a/b_rose_fn_*.png`): the mean normal force of the "
       "normals within 20 deg of x over that within 20 deg of y: {:.3f} initially, {:.3f} after the cycle.\n"
       "- Quasi-static: the plate's inertial number is {:.1e} on average and at most {:.1e} over (a); half the rate moves "
-      "the plateau by {:+.4f}, the end of unloading by {:+.4f}, F at rest by {:+.4f}. Walls against Love-Weber: "
-      "|K0 difference| {:.4f} on average, sigma_v {:.2f} %.",
+      "the plateau by {:+.4f}, the end of unloading by {:+.4f}, F at rest by {:+.4f}. Rough plate and bottom: the "
+      "plateau {:+.4f}, the end {:+.4f}, F {:+.4f}. Walls against Love-Weber: |K0 difference| {:.4f} on average, sigma_v "
+      "{:.2f} %.",
       R.cycle.initial.k0, s_drop / 1e3, a.k0_plateau, R.phi_own, mayne_kulhawy(R.phi_own, 1.0), top.k0, a.k0_end, rend.syy / 1e3,
       rend.ocr, mayne_kulhawy(thesis::phi_deg, rend.ocr), zeng_ni(thesis::phi_deg, rend.ocr, thesis::zn_a, thesis::zn_b),
       a.k0_rest_end, R.fit30.a, R.fit30.se_a, R.fit30.b, R.fit30.se_b, R.fit30.rms, R.fit30.points, R.phi_own, R.fit_own.a,
       R.fit_own.b, R.fit_own.rms, nc[0], nc[1], nc[2], nc_spread, un50[0], un50[1], un50[2], lo50[0], lo50[1], lo50[2],
       R.cycle.initial.anisotropy, top.anisotropy, rend.anisotropy, a.f_end, r0.n_0_10, band(0, 50e3, false), top.n_0_10,
       rend.n_0_10, r0.n_80_90, band(0, 50e3, true), top.n_80_90, rend.n_80_90, fn_ratio_0, fn_ratio_1, a.inertial_mean,
-      a.inertial_max, slow.k0_plateau - a.k0_plateau, slow.k0_end - a.k0_end, slow.f_end - a.f_end, a.lw_wall_k0,
-      100 * a.lw_wall_sv);
-  x.discussion =
-      "The comparison is with the thesis's words (it prints no numbers for these figures besides a = 0.9, b = 0.8 of the "
-      "Zeng-Ni fit and Jaky's 0.5). The checks list which of its statements hold here; the asserted ones are the shape "
-      "of the K0 loop (start near 1, the fast drop, unloading above loading, the same NC value each cycle), the others "
-      "are reported. At smoke size (about 430 grains) the fabric and the band counts are of a few hundred contacts, so "
-      "their stages are noisy; the full size has ten times more.\n\n"
-      "The sign of F: with the thesis's convention a loading that favours normals along y (vertical load) makes Phi_yy "
-      "grow and F = Phi_xx / Phi_yy fall below 1; after unloading the thesis finds F > 1. Where our F ends is in the "
-      "table above.";
+      a.inertial_max, slow.k0_plateau - a.k0_plateau, slow.k0_end - a.k0_end, slow.f_end - a.f_end,
+      rough.k0_plateau - a.k0_plateau, rough.k0_end - a.k0_end, rough.f_end - a.f_end, a.lw_wall_k0, 100 * a.lw_wall_sv);
+  // the words follow the numbers: each statement is chosen by the comparison it makes
+  const bool below = a.k0_plateau < jaky30, rise = plateau_slope > 0, steeper = R.fit30.b > thesis::zn_b;
+  const bool x_band_up = top.n_0_10 > r0.n_0_10, y_band_up = top.n_80_90 > r0.n_80_90, y_band_down = rend.n_80_90 < top.n_80_90;
+  const bool f_up = a.f_end > 1, fn_up = fn_ratio_1 > fn_ratio_0;
+  x.discussion = fmt::format(
+      "The thesis prints no numbers for these figures besides Jaky's 0.5 and the Zeng-Ni a = 0.9, b = 0.8; the comparison "
+      "is with its words, and the checks list which of its statements hold here (asserted: K0 starts near 1, drops below "
+      "0.7 within 20 kPa, unloading above loading at equal sigma_v, the same NC value each cycle; the others reported).\n\n"
+      "- NC plateau: {:.3f}, {:+.3f} from Jaky with the thesis's phi' = 30 deg ({}); with our own phi_peak = {:.2f} deg Jaky gives {:.3f}, within "
+      "{:.3f} of the plateau. Our sample is stronger than the thesis's (phi_peak {:.2f} against 29.86 deg in the biaxial "
+      "study, with the same rolling law), and K0 follows 1 - sin phi of the sample rather than of Table 4.1. The thesis's "
+      "\"slight rise\" on the plateau is {}: dK0/d sigma_v = {:+.3f} per 100 kPa over 50-100 kPa.\n"
+      "- Zeng-Ni: the fitted a = {:.3f} (thesis 0.9), b = {:.3f} (thesis 0.8, Mayne-Kulhawy's "
+      "eq. 4.3 is b = 1): our unloading K0 grows with OCR {} than the thesis's curve; at the end of unloading eq. 4.4 with the "
+      "thesis's a, b gives {:.3f} where we have {:.3f}.\n"
+      "- Fabric: the thesis has loading make Phi_yy grow (normals along y, its \"horizontal contacts\"); here F goes from {:.3f} to "
+      "{:.3f} at 100 kPa; unloading turns it to {:.3f} ({}). Fig. 4.7: the 80-90 deg band (normals near y) {} on loading "
+      "({:.0f} -> {:.0f}) and {} on unloading (to {:.0f}); the 0-10 deg band (normals near x) {} on loading "
+      "({:.0f} -> {:.0f}); the thesis has both rising on loading in three stages and the 80-90 band falling on unloading. Its first stage (below 10 kPa) lies below our "
+      "starting stress: our sample starts at rest at 10 kPa, as the thesis's preparation says.\n"
+      "- Forces (Fig. 4.9): the mean normal force of the normals near x against that of the normals near y goes "
+      "{:.3f} -> {:.3f} ({}).\n\n"
+      "At smoke size (about 430 grains) the band counts are of about a hundred contacts each, so their stages are noisy; "
+      "the full size has ten times more.",
+      a.k0_plateau, a.k0_plateau - jaky30,
+      below ? "below, as the thesis's \"slightly below\"" : "above, where the thesis has it slightly below", R.phi_own,
+      mayne_kulhawy(R.phi_own, 1.0), std::abs(a.k0_plateau - mayne_kulhawy(R.phi_own, 1.0)), R.phi_own,
+      rise ? "seen" : "not seen", plateau_slope, R.fit30.a, R.fit30.b, steeper ? "faster" : "more slowly",
+      zeng_ni(thesis::phi_deg, rend.ocr, thesis::zn_a, thesis::zn_b), a.k0_end, R.cycle.initial.anisotropy, top.anisotropy,
+      a.f_end, f_up ? "> 1, as the thesis" : "not above 1, where the thesis has F > 1", y_band_up ? "grows" : "does not grow",
+      r0.n_80_90, top.n_80_90, y_band_down ? "falls" : "does not fall", rend.n_80_90, x_band_up ? "grows" : "does not grow",
+      r0.n_0_10, top.n_0_10, fn_ratio_0, fn_ratio_1,
+      fn_up ? "the thesis's \"horizontal forces increase substantially\"" : "the thesis has it growing");
   x.regenerate = fmt::format(
       "`dem2d reproduce oedometer --size {} --jobs 2` (sample.h5, the prepared sample, is not committed; "
       "`--reuse-sample` reads it back when its recipe matches).",

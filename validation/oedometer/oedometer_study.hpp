@@ -31,6 +31,7 @@ struct StudyResult {
   double prep_wall_s = 0;
   bool sample_reused = false;
   TestResult cycle, cycle_slow, cycles3;  // path (a), (a) at half the rate, path (b)
+  TestResult cycle_rough;                 // path (a) with rough plate and bottom (sensitivity)
   double sigma_max_a = 100e3, sigma_max_b = 200e3;
   double phi_own = 0;                     // phi_peak of the biaxial study [deg]
   std::string phi_own_source;

@@ -130,8 +130,10 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   const double cap = spec.plate_inertial_number / (res.d_mean * std::sqrt(rc.density / sigma0)) * (yt - yb);
   s.walls.push_back(fixed_wall(wall_left, {xl, yb - e}, {xl, yt + e}, spec.wall_contact));
   s.walls.push_back(fixed_wall(wall_right, {xr, yb - e}, {xr, yt + e}, spec.wall_contact));
-  s.walls.push_back(fixed_wall(wall_bottom, {xl - e, yb}, {xr + e, yb}, spec.wall_contact));
-  s.walls.push_back(sample::box_servo_wall(wall_top, {xl - e, yt}, {xr + e, yt}, spec.wall_contact, sigma0, cap));
+  ContactParams plates = spec.wall_contact;
+  if (spec.rough_plates) plates.tangential = spec.grain_contact.tangential;
+  s.walls.push_back(fixed_wall(wall_bottom, {xl - e, yb}, {xr + e, yb}, plates));
+  s.walls.push_back(sample::box_servo_wall(wall_top, {xl - e, yt}, {xr + e, yt}, plates, sigma0, cap));
   s.time_step.eps = spec.eps;
   s.max_overlap_fraction = 0.5;
   s.stages = {StageSpec{"rest_start", {}, {}}, StageSpec{"path", {}, {}}, StageSpec{"rest_end", {}, {}}};

@@ -26,6 +26,9 @@ struct TestSpec {
   double record_every = 0.5e3;       // [Pa] of target stress between two recorded rows
   ContactParams grain_contact;       // Table 3.3 (biaxial::table_3_3_contact)
   ContactParams wall_contact;        // smooth walls (biaxial::smooth_wall_contact)
+  // Rough plate and bottom: they get the grains' friction (mu_s, mu_k, ks, nu_s); the side
+  // walls stay smooth (the K0 condition). A sensitivity run; the study's cell is smooth.
+  bool rough_plates = false;
   // The plate's speed cap, from an inertial number at the preparation pressure (the plate
   // moves at most at eps_dot = I / (d_mean sqrt(rho / sigma_0)) times the height).
   double plate_inertial_number = 1e-3;
