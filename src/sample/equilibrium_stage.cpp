@@ -61,9 +61,9 @@ StageHooks equilibrium_stage(const EquilibriumCriterion& c, std::shared_ptr<Equi
         walls += fmt::format("{}{} {:.4g} kPa (target {:.4g})", k ? ", " : "", w.walls[std::size_t(st->walls[k])].name,
                              st->stress[k] / 1e3, w.walls[std::size_t(st->walls[k])].servo.target_stress / 1e3);
       throw InputError(fmt::format(
-          "{}: no static equilibrium after {} s of simulated time (step {}): unbalanced force ratio {:.3g} "
+          "{}: no static equilibrium after {} = {} s of simulated time (step {}): unbalanced force ratio {:.3g} "
           "(tolerance {}; inf: not evaluated while a wall is off its target by more than {:.3g} %), wall stresses {}{}",
-          c.label, c.max_time, w.step, st->unbalanced, c.unbalanced_tolerance, 100 * c.stress_tolerance, walls,
+          c.label, c.max_time_key, c.max_time, w.step, st->unbalanced, c.unbalanced_tolerance, 100 * c.stress_tolerance, walls,
           c.hint.empty() ? "" : "; " + c.hint));
     }
     return false;

@@ -21,6 +21,7 @@ struct EquilibriumCriterion {
   // The test reads every contact (O(N)): every this many steps ("every few hundred").
   long long check_every = 200;
   double max_time = 5.0;              // [s] simulated since the stage began; then an error
+  std::string max_time_key = "max_time";  // the caller's name of max_time, for the message
   std::string label = "consolidation";  // for messages: "prepare", "biaxial test 's3_50kPa'"
   std::string hint;                   // what to change when max_time passes (appended to the error)
   bool keep_state = false;            // keep a copy of the world at the moment it is reached

@@ -187,6 +187,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   crit.unbalanced_tolerance = spec.unbalanced_tolerance;
   crit.check_every = check_every;
   crit.max_time = spec.max_consolidation_time;
+  crit.max_time_key = "max_consolidation_time";
   crit.label = fmt::format("biaxial test '{}' at sigma_3 = {} kPa", spec.name, spec.sigma3 / 1e3);
   crit.hint = "raise max_consolidation_time or loosen the tolerances";
   auto eq = std::make_shared<sample::EquilibriumState>();
