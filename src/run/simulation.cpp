@@ -1,4 +1,6 @@
 #include "run/simulation.hpp"
+#include "core/fnv1a.hpp"
+#include "run/checkpoint_checksum.hpp"
 #include "run/checkpoint_columns.hpp"
 #include "run/step_count.hpp"
 #include "scene/scene_toml.hpp"
@@ -148,40 +150,8 @@ void Simulation::write_snapshot() {
 
 namespace {
 
-std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  return h;
-}
-constexpr std::uint64_t kFnvBasis = 1469598103934665603ull;
 
-// FNV-1a over a checkpoint group as stored: every attribute but the checksum and every
-// dataset, by name and value. Data written into space that an older checkpoint still names
-// on disk (HDF5 reuses freed space) changes it, so such a checkpoint is refused on resume.
-std::string group_checksum(const h5::File& f, const std::string& c) {
-  std::uint64_t h = kFnvBasis;
-  for (const auto& a : f.attr_names(c)) {
-    if (a == "checksum") continue;
-    h = fnv(h, a.data(), a.size());
-    std::vector<double> v;
-    try {
-      v = f.attr_doubles(c, a);
-    } catch (const InputError&) {
-      const std::string t = f.attr_string(c, a);
-      h = fnv(h, t.data(), t.size());
-      continue;
-    }
-    h = fnv(h, v.data(), v.size() * sizeof(double));
-  }
-  for (const auto& d : f.children(c)) {
-    h = fnv(h, d.data(), d.size());
-    const auto v = f.read_doubles(c + "/" + d);
-    const std::size_t n = v.size();
-    h = fnv(h, &n, sizeof n);
-    h = fnv(h, v.data(), v.size() * sizeof(double));
-  }
-  return fmt::format("{:016x}", h);
-}
+std::string group_checksum(const h5::File& f, const std::string& c) { return checkpoint_checksum(f, c); }
 
 std::size_t total(const std::vector<std::size_t>& d) {
   std::size_t n = 1;
@@ -197,18 +167,18 @@ std::string shape(const std::vector<std::size_t>& d) { return fmt::format("[{}]"
 // built (radii, masses, groups, materials, walls), so a resume refuses a checkpoint whose
 // scene or grains.file sample has changed since.
 std::uint64_t Simulation::inputs_hash() const {
-  std::uint64_t h = kFnvBasis;
+  std::uint64_t h = fnv1a_basis;
   for (const auto& [k, v] : scene_.flat_parameters) {
     const std::string kv = fmt::format("{}={};", k, v);
-    h = fnv(h, kv.data(), kv.size());
+    h = fnv1a(h, kv.data(), kv.size());
   }
   const Grains& g = world_.g;
   const std::size_t n = g.size(), nw = world_.walls.size();
-  h = fnv(h, &n, sizeof n);
-  h = fnv(h, &nw, sizeof nw);
-  for (const auto* v : {&g.r, &g.mass, &g.inv_mx, &g.inv_my, &g.inv_i}) h = fnv(h, v->data(), v->size() * sizeof(double));
-  h = fnv(h, g.group.data(), g.group.size() * sizeof(g.group[0]));
-  h = fnv(h, world_.material.data(), world_.material.size() * sizeof(world_.material[0]));
+  h = fnv1a(h, &n, sizeof n);
+  h = fnv1a(h, &nw, sizeof nw);
+  for (const auto* v : {&g.r, &g.mass, &g.inv_mx, &g.inv_my, &g.inv_i}) h = fnv1a(h, v->data(), v->size() * sizeof(double));
+  h = fnv1a(h, g.group.data(), g.group.size() * sizeof(g.group[0]));
+  h = fnv1a(h, world_.material.data(), world_.material.size() * sizeof(world_.material[0]));
   return h;
 }
 

@@ -2,6 +2,7 @@
 // checkpoints end in a clear error, never a signal or a silent success; kill -9 at random
 // moments while a run writes checkpoints leaves a file whose resume either gives the bits of
 // the uninterrupted run or is refused. The dem2d executable comes from DEM2D_EXE (CMake).
+#include "run/checkpoint_checksum.hpp"
 #include "io/h5_file.hpp"
 #include <boost/test/unit_test.hpp>
 #include <chrono>
@@ -182,39 +183,10 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 
-// The checksum a checkpoint group carries (run/simulation.cpp, group_checksum): FNV-1a over
-// every attribute but the checksum and every dataset, by name and value. A mutated checkpoint
-// is signed again with it, so that the checks behind the checksum are reached; an unmutated
-// re-signed checkpoint must resume (the control: it fails if the two checksums part ways).
-std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  return h;
-}
-void sign_checkpoint(h5::File& f, const std::string& c) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const auto& a : f.attr_names(c)) {
-    if (a == "checksum") continue;
-    h = fnv(h, a.data(), a.size());
-    std::vector<double> v;
-    try {
-      v = f.attr_doubles(c, a);
-    } catch (const InputError&) {
-      const std::string t = f.attr_string(c, a);
-      h = fnv(h, t.data(), t.size());
-      continue;
-    }
-    h = fnv(h, v.data(), v.size() * sizeof(double));
-  }
-  for (const auto& d : f.children(c)) {
-    h = fnv(h, d.data(), d.size());
-    const auto v = f.read_doubles(c + "/" + d);
-    const std::size_t n = v.size();
-    h = fnv(h, &n, sizeof n);
-    h = fnv(h, v.data(), v.size() * sizeof(double));
-  }
-  f.set_attr(c, "checksum", fmt::format("{:016x}", h));
-}
+// A mutated checkpoint is signed again with the engine's own checksum (run/checkpoint_checksum.hpp),
+// so that the checks behind the checksum are reached; an unmutated re-signed checkpoint must
+// resume (the control).
+void sign_checkpoint(h5::File& f, const std::string& c) { f.set_attr(c, "checksum", checkpoint_checksum(f, c)); }
 
 }  // namespace
 
