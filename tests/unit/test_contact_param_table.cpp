@@ -3,6 +3,7 @@
 // arithmetic mean of every field (docs/scenes.md, [[interactions]]) for the scene reader, the
 // world builder and a stage change alike; a checkpoint is read by column name and refused
 // when its names are not this build's; every row goes through the checkpoint and the recipe.
+#include "test_support.hpp"
 #include "contact/contact_param_table.hpp"
 #include "io/h5_file.hpp"
 #include "run/checkpoint_columns.hpp"
@@ -31,30 +32,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-struct TmpDir {
-  fs::path dir;
-  TmpDir() {
-    const auto* tc = &boost::unit_test::framework::current_test_case();
-    dir = fs::temp_directory_path() / ("dem2d_params_" + std::to_string(::getpid()) + "_" + tc->p_name.get());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TmpDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
+using dem2d::test::contains;
+using dem2d::test::error_of;
+struct TmpDir : dem2d::test::TmpDir {
+  TmpDir() : dem2d::test::TmpDir("dem2d_params_") {}
 };
+
 
 // Every field named by its member, independently of the table.
 std::vector<double> fields(const ContactParams& p) {

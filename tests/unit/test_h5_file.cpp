@@ -3,6 +3,7 @@
 // Tolerance: none. HDF5 stores IEEE doubles and fixed-width integers without conversion
 // when the file type matches the memory type, so every value read back must be bit for bit
 // the value written (compared with memcmp, which also covers NaN, -0.0 and infinities).
+#include "test_support.hpp"
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -28,22 +29,12 @@ namespace h5 = dem2d::h5;
 
 namespace {
 
-// A fresh directory per test case, removed afterwards.
-struct TmpDir {
-  fs::path dir;
-  TmpDir() {
-    const auto* tc = &boost::unit_test::framework::current_test_case();
-    dir = fs::temp_directory_path() /
-          ("dem2d_h5_" + std::to_string(::getpid()) + "_" + tc->p_name.get());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TmpDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
+using dem2d::test::contains;
+using dem2d::test::error_of;
+struct TmpDir : dem2d::test::TmpDir {
+  TmpDir() : dem2d::test::TmpDir("dem2d_h5_") {}
 };
+
 
 template <class T>
 bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
@@ -53,20 +44,6 @@ bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
 
 bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// Message of the InputError thrown by f, or "" if none was thrown.
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 // The row the series tests append at index i: distinct, non-round values in every column,
 // so a lost, duplicated or shifted row cannot go unnoticed.

@@ -1,5 +1,6 @@
 // Scene files: defaults, the four shipped scenes (parse + geometry), and the messages
 // people get for mistakes (key path, value, expected, closest valid key, line).
+#include "test_support.hpp"
 #include <boost/test/unit_test.hpp>
 
 #include "scene/closest_key.hpp"
@@ -16,17 +17,9 @@ using namespace dem2d;
 
 namespace {
 
-// The message of the InputError thrown by f ("" if none was thrown).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using dem2d::test::contains;
+using dem2d::test::error_of;
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 const char* minimal = R"(
 duration = 1.5
