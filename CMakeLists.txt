@@ -101,6 +101,10 @@ target_compile_definitions(dem2d_lib PUBLIC DEM2D_SOURCE_DIR="${CMAKE_SOURCE_DIR
 target_link_libraries(dem2d_lib PUBLIC dem2d_engine Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES})
 target_compile_options(dem2d_lib PRIVATE -Wall -Wextra)
+# The audit's baselines name the instruction set they were made with (one file, so that the
+# rest of the library keeps its compile line).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/validation/audit/baseline_file.cpp PROPERTIES
+  COMPILE_DEFINITIONS "DEM2D_ARCH_NAME=\"${DEM2D_ARCH}\"")
 
 add_executable(dem2d src/cli/main.cpp)
 # whole archive: the verification cases are found through weak references (all_cases.cpp)

@@ -10,7 +10,8 @@ Result Result::compare(std::string q, double dt, double value, double reference,
   r.dt = dt;
   r.value = value;
   r.reference = reference;
-  r.error = (absolute || reference == 0.0) ? std::fabs(value - reference)
+  r.absolute = absolute || reference == 0.0;
+  r.error = r.absolute ? std::fabs(value - reference)
                                            : std::fabs(value - reference) / std::fabs(reference);
   r.tolerance = tol;
   r.wall_s = wall_s;

@@ -17,6 +17,7 @@ struct Result {
   double tolerance = 0.0; // pass if error <= tolerance
   double wall_s = 0.0;    // run time of the simulation behind this row
   bool pass = false;
+  bool absolute = false;  // error and tolerance in the value's unit (reference 0, or asked for)
   std::string note;       // how the reference is computed, or the unit
 
   static Result compare(std::string q, double dt, double value, double reference, double tol,

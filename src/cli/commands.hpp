@@ -13,5 +13,6 @@ void add_bench(CLI::App& app);
 void add_prepare(CLI::App& app);
 void add_plot(CLI::App& app);
 void add_reproduce(CLI::App& app);
+void add_audit(CLI::App& app);
 
 }  // namespace dem2d::cli

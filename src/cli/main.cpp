@@ -16,10 +16,12 @@ int main(int argc, char** argv) {
   dem2d::cli::add_prepare(app);
   dem2d::cli::add_plot(app);
   dem2d::cli::add_reproduce(app);
+  dem2d::cli::add_audit(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; any other parse error is a usage error (2)
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const dem2d::InputError& e) {
     fmt::print(stderr, "dem2d: error: {}\n", e.what());
     return 2;

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "scene/scene_patch.hpp"
 #include "core/fnv1a.hpp"
 #include "run/checkpoint_checksum.hpp"
 #include "run/checkpoint_columns.hpp"
@@ -32,6 +33,8 @@ void install_signal_handlers() {
 bool stop_requested() { return g_stop.load(); }
 
 Simulation::Simulation(Scene scene, RunOptions opt) : scene_(std::move(scene)), opt_(std::move(opt)) {
+  // `dem2d audit --set`: a change installed for every scene built in code (scene/scene_patch.hpp)
+  apply_installed_scene_patch(scene_);
   world_ = build_world(scene_, &report_);
   probes_ = make_probes(scene_, world_);
   inputs_hash_ = inputs_hash();

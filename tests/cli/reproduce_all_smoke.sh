@@ -8,7 +8,12 @@
 # above the residual mean, contraction (volumetric strain below -1e-4, dilation positive)
 # then net dilation at the end; the peak envelope with phi_peak in [20, 40] deg and |c| at
 # most 5 kPa (10 % of the lowest confining stress); the rolling resistance acting. The program
-# must exit non-zero exactly when one of these fails. Args: dem2d executable, source dir.
+# must exit non-zero exactly when one of these fails.
+# Last, the audit of what this run wrote (the studies are not run twice): `dem2d audit --from`
+# compares every study metric and every verification row with data/baselines/ and must find
+# nothing moved beyond its band; so an engine change that moves a result fails here unless the
+# same commit updates the baselines (`dem2d audit --update --why TEXT`). Its report goes to the
+# temporary folder; the committed reports/ stay as they are. Args: dem2d executable, source dir.
 set -u
 exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -88,3 +93,10 @@ need((rc == 0) == ok, f"exit status {rc} agrees with the assertions ({'pass' if 
 need(s["pass"] == ok, "summary's pass flag agrees")
 sys.exit(0 if ok and rc == 0 else 1)
 EOF
+[ $? -eq 0 ] || { echo "FAIL: the biaxial study's shape"; exit 1; }
+"$exe" audit --size smoke --jobs 2 --from "$tmp" --report "$tmp/audit" --quiet > "$tmp/audit.txt" 2>&1
+arc=$?
+head -n 30 "$tmp/audit.txt"; tail -n 8 "$tmp/audit.txt"
+[ $arc -eq 0 ] || { echo "FAIL: dem2d audit (exit $arc): a result moved beyond its band; if the change is meant, update the baselines in the same commit with: dem2d audit --update --why TEXT"; exit 1; }
+[ -s "$tmp/audit/report.md" ] || { echo "FAIL: no audit report"; exit 1; }
+echo "ok   audit of the smoke studies and the verification suite: nothing moved beyond its band"

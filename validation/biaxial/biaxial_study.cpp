@@ -396,8 +396,10 @@ std::vector<Metric> make_metrics(const StudyResult& r) {
 }  // namespace
 
 study::Study study() {
-  return {"biaxial", "conventional biaxial compression at sigma_3 = 50, 100, 150 kPa, Mohr-Coulomb envelopes",
-          "3.7, Figs 3.16-3.20, Tables 3.4-3.5, phi_c of Table 5.3", run, nullptr};
+  study::Study s{"biaxial", "conventional biaxial compression at sigma_3 = 50, 100, 150 kPa, Mohr-Coulomb envelopes",
+                 "3.7, Figs 3.16-3.20, Tables 3.4-3.5, phi_c of Table 5.3", run, nullptr};
+  s.overlay = {{"fig_3_19_q_axial", {}}, {"fig_3_20_volumetric_axial", {}}};  // q and eps_v against eps_a
+  return s;
 }
 
 study::Report run(const Options& opt) {

@@ -507,9 +507,13 @@ Report run_study(const Options& o, Data& data) {
 }  // namespace
 
 study::Study study() {
-  return study::study_with_series<Data>("laws",
-                                        "friction laws: driven stick-slip grain, two grains in a tray, tilting plate",
-                                        "3.4-3.5, Figs 3.9, 3.11-3.12, 3.14-3.15", run_study, draw_figures);
+  study::Study s = study::study_with_series<Data>(
+      "laws", "friction laws: driven stick-slip grain, two grains in a tray, tilting plate",
+      "3.4-3.5, Figs 3.9, 3.11-3.12, 3.14-3.15", run_study, draw_figures);
+  // the tray's grain height per law, the tilting plate's velocity
+  s.overlay = {{"fig_3_11_height", {"Coulomb", "visco-plastic", "stick-slip"}},
+               {"fig_3_15_velocity", {"simulation"}}};
+  return s;
 }
 
 }  // namespace dem2d::laws

@@ -504,8 +504,11 @@ study::Report run(const Options& opt) {
 }  // namespace
 
 study::Study study() {
-  return {"oedometer", "oedometer: K0 through one cycle to 100 kPa and three to 200 kPa, fabric, roses, Jaky / Zeng-Ni",
-          "4.3-4.5, Figs 4.4-4.9", run, nullptr};
+  study::Study s{"oedometer",
+                 "oedometer: K0 through one cycle to 100 kPa and three to 200 kPa, fabric, roses, Jaky / Zeng-Ni",
+                 "4.3-4.5, Figs 4.4-4.9", run, nullptr};
+  s.overlay = {{"fig_4_4_k0_cycle", {"DEM loading (Love-Weber)", "DEM unloading (Love-Weber)"}}};  // K0 against sigma_v
+  return s;
 }
 
 }  // namespace dem2d::oedometer

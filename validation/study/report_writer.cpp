@@ -13,6 +13,9 @@ namespace dem2d::study {
 namespace {
 
 std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
+// A metric's value in full: the shortest text that reads back as the same double, so that
+// `dem2d audit --from` compares the bits the study computed.
+std::string jfull(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
 std::string jstr(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
@@ -115,7 +118,7 @@ void write_summary_json(const Report& R, const std::string& path) {
      << ",\n \"metrics\": [\n";
   for (std::size_t k = 0; k < R.metrics.size(); ++k) {
     const Metric& m = R.metrics[k];
-    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << jnum(m.value) << ", \"thesis\": " << jnum(m.thesis)
+    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << jfull(m.value) << ", \"thesis\": " << jnum(m.thesis)
        << ", \"unit\": " << jstr(m.unit) << ", \"note\": " << jstr(m.note) << "}"
        << (k + 1 < R.metrics.size() ? ",\n" : "\n");
   }

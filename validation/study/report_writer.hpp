@@ -1,7 +1,7 @@
 // summary.json, report.md and items.tsv of a study, from its Report (study.hpp). One writer,
 // so that every study's summary has the same schema:
 //   {study, size, grains, wall_s, threads, commit,
-//    metrics: [{name, value, thesis, unit, note}], checks: [{name, pass, asserted, detail}],
+//    metrics: [{name, value (in full: the same double read back), thesis, unit, note}], checks: [{name, pass, asserted, detail}],
 //    items: [{id, file, metric, status, note}]}
 #pragma once
 #include "validation/study/study.hpp"

@@ -24,7 +24,11 @@ struct Options {
 };
 
 // One number of the study (summary.json "metrics", the tables of report.md). thesis: NaN
-// when the thesis gives none.
+// when the thesis gives none. `dem2d audit` compares every metric with its baseline; a
+// study that reruns a test at half the rate or half the time step reports the differences as
+// metrics named rate_check_<quantity>_diff (in the quantity's unit) or
+// rate_check_<quantity>_rel_diff (in %), likewise eps_check_..., and the audit takes its band
+// for every metric whose name starts with <quantity> from them (validation/audit/band_rules.hpp).
 struct Metric {
   std::string name;
   double value = no_value;
@@ -77,6 +81,14 @@ struct Report {
   bool passed() const;
 };
 
+// A figure whose curves `dem2d audit` draws over the baseline's: the stem of a .dat/.gp pair the
+// study writes with plot_lines (plot/pictures.hpp), and the titles of the series to overlay
+// (empty: every series).
+struct Overlay {
+  std::string figure;               // e.g. "fig_3_19_q_axial"
+  std::vector<std::string> series;  // e.g. {"sigma_3 = 100 kPa"}
+};
+
 struct Study {
   std::string name;   // dem2d reproduce NAME; reports/NAME
   std::string title;  // one line for --list
@@ -85,6 +97,8 @@ struct Study {
   // Writes the figures and data files into o.out (the Report's items name them). Optional: a
   // study whose figures need more than the Report (trajectories, snapshots) draws them in run.
   std::function<void(const Options&, const Report&)> draw;
+  // Optional: the curves `dem2d audit` overlays, baseline against now.
+  std::vector<Overlay> overlay = {};
 };
 
 // A study whose figures need the series its run keeps in memory (trajectories, loops):

@@ -263,9 +263,11 @@ Report run_study(const Options& o, Data& data) {
 }  // namespace
 
 study::Study study() {
-  return study::study_with_series<Data>("three_grains",
-                                        "three-grain assembly: K0 and F through an oedometric cycle, mu = 0, 0.02, 0.4 (full: more)",
-                                        "4.5.3-4.5.5, Figs 4.10-4.13", run_study, draw_figures);
+  study::Study s = study::study_with_series<Data>(
+      "three_grains", "three-grain assembly: K0 and F through an oedometric cycle, mu = 0, 0.02, 0.4 (full: more)",
+      "4.5.3-4.5.5, Figs 4.10-4.13", run_study, draw_figures);
+  s.overlay = {{"fig_4_13_k0", {"simulation, mu = 0", "simulation, mu = 0.02"}}};  // K0 against sigma_v
+  return s;
 }
 
 }  // namespace dem2d::three_grains

@@ -1,0 +1,284 @@
+#include "validation/audit/audit_run.hpp"
+
+#include "core/types.hpp"
+#include "validation/audit/audit_report.hpp"
+#include "validation/audit/band_rules.hpp"
+#include "validation/audit/curve_file.hpp"
+#include "validation/audit/json_value.hpp"
+#include "validation/study/commit_stamp.hpp"
+#include "validation/study/job_pool.hpp"
+#include "verification/case.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <unistd.h>
+
+namespace dem2d::audit {
+
+namespace fs = std::filesystem;
+
+bool AuditResult::failed() const {
+  for (const auto& r : rows)
+    if (is_failure(r.verdict)) return true;
+  for (const auto& s : scopes)
+    if (!s.error.empty()) return true;
+  return false;
+}
+
+int AuditResult::count(Verdict v) const {
+  int n = 0;
+  for (const auto& r : rows) n += r.verdict == v;
+  return n;
+}
+
+namespace {
+
+std::string utc_now() {
+  std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return date;
+}
+
+std::string study_names() {
+  std::string s;
+  for (const auto& st : study::registry()) s += (s.empty() ? "" : ", ") + st.name;
+  return s;
+}
+
+void say(const AuditOptions& o, const std::string& line) {
+  if (o.progress) fmt::print(stderr, "audit: {}\n", line);
+}
+
+// A temporary folder for the studies' runs, removed at the end.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    path = (fs::temp_directory_path() / fmt::format("dem2d_audit_{}_{}", getpid(), std::time(nullptr))).string();
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+ScopeRun run_verification(const AuditOptions& o) {
+  ScopeRun s;
+  s.scope = "verification";
+  s.commit = study::source_commit();
+  std::vector<const verify::Case*> todo;
+  for (const auto& c : verify::all_cases()) todo.push_back(&c);
+  say(o, fmt::format("verification: {} cases at their default step, {} at once", todo.size(), o.jobs));
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenePatchScope::reset_usage();
+  try {
+    const auto res = study::run_pool<std::vector<verify::Result>>(
+        todo, o.jobs, [](const verify::Case*) { return 1; },
+        [](const verify::Case* c) {
+          verify::Options opt;
+          opt.dt_factor = 1.0;
+          return c->run(opt);
+        });
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+      std::map<std::string, int> seen;
+      for (const auto& r : res[k]) {
+        Quantity q = verification_quantity(todo[k]->name, r);
+        const int n = ++seen[q.name];
+        if (n > 1) q.name += fmt::format("#{}", n);
+        s.now.push_back(std::move(q));
+      }
+    }
+  } catch (const std::exception& e) {
+    s.error = e.what();
+  }
+  s.use = ScenePatchScope::usage();
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+ScopeRun read_study_outputs(const AuditOptions& o, const study::Study& st) {
+  ScopeRun s;
+  s.scope = st.name;
+  s.study = &st;
+  s.run_dir = o.from + "/" + st.name;
+  const std::string path = s.run_dir + "/summary.json";
+  if (!fs::exists(path)) throw InputError(fmt::format("audit --from {}: no {}; run `dem2d reproduce {} --size {} --out {}` first",
+                                                      o.from, path, st.name, o.size, s.run_dir));
+  const Json j = read_json_file(path);
+  const std::string size = j.string("size", path);
+  if (size != o.size)
+    throw InputError(fmt::format("audit --from {}: {} is of size {}; expected {} (--size)", o.from, path, size, o.size));
+  s.commit = j.string_or("commit", "unknown");
+  s.wall_s = j.number_or("wall_s", 0);
+  std::vector<study::Metric> ms;
+  for (const auto& m : j.array("metrics", path)) {
+    study::Metric x;
+    x.name = m.string("name", path);
+    x.value = m.number("value", path);
+    x.unit = m.string_or("unit", "");
+    x.note = m.string_or("note", "");
+    ms.push_back(x);
+  }
+  if (const Json* cs = j.get("checks"))
+    for (const auto& c : cs->items) {
+      const Json* pass = c.get("pass");
+      const Json* asserted = c.get("asserted");
+      if (pass && !pass->b && (!asserted || asserted->b)) s.failed_checks.push_back(c.string_or("name", "?"));
+    }
+  s.now = study_quantities(ms);
+  return s;
+}
+
+ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std::string& runs) {
+  ScopeRun s;
+  s.scope = st.name;
+  s.study = &st;
+  s.run_dir = runs + "/" + st.name;
+  study::Options so;
+  so.size = o.size;
+  so.jobs = o.jobs;
+  so.out = s.run_dir;
+  so.progress = o.progress;
+  say(o, fmt::format("study {} at {} size, {} run(s) at once, into {}", st.name, o.size, o.jobs, s.run_dir));
+  ScenePatchScope::reset_usage();
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const study::Report r = study::run_study(st, so);
+    s.commit = r.commit;
+    s.now = study_quantities(r.metrics);
+    for (const auto& c : r.checks)
+      if (c.asserted && !c.pass) s.failed_checks.push_back(c.name);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+    s.commit = study::source_commit();
+  }
+  s.use = ScenePatchScope::usage();
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+void write_scope_baseline(const AuditOptions& o, const ScopeRun& s, const Baseline* old) {
+  Baseline b;
+  b.scope = s.scope;
+  b.size = s.study ? o.size : "default";
+  b.commit = s.commit;
+  b.date = utc_now();
+  b.arch = build_arch();
+  b.why = o.why;
+  if (old) {
+    b.history.push_back({old->date, old->commit, old->why});
+    b.history.insert(b.history.end(), old->history.begin(), old->history.end());
+  }
+  b.quantities = s.now;
+  for (auto& q : b.quantities) q.pass = true;
+  const std::string path = baseline_path(o.against, s.scope, b.size);
+  write_baseline(b, path);
+  std::size_t curves = 0;
+  if (s.study && !s.study->overlay.empty()) {
+    const std::string dir = curves_dir(o.against, s.scope, o.size);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    for (const auto& ov : s.study->overlay) {
+      try {
+        write_figure(read_figure(s.run_dir, ov.figure, ov.series), dir);
+        ++curves;
+      } catch (const InputError& e) {  // the numbers are written; a figure's curves are not worth losing them
+        say(o, fmt::format("{}: curves of {} not stored: {}", s.scope, ov.figure, e.what()));
+      }
+    }
+  }
+  say(o, fmt::format("wrote {} ({} quantities{})", path, b.quantities.size(),
+                     curves ? fmt::format(", {} figure(s) of curves", curves) : ""));
+}
+
+}  // namespace
+
+std::string setting_notes(const ScopeRun& s) {
+  std::string o;
+  for (const auto& u : s.use) {
+    if (u.matched == 0)
+      o += fmt::format("--set {}: no scene of {} has what it names; it changed nothing there\n", u.text, s.scope);
+    else if (u.changed == 0)
+      o += fmt::format("--set {}: every scene of {} already had that value\n", u.text, s.scope);
+  }
+  return o;
+}
+
+AuditResult run_audit(const AuditOptions& o) {
+  if (o.size != "smoke" && o.size != "full")
+    throw InputError(fmt::format("audit: --size {}; expected smoke or full", o.size));
+  if (o.jobs < 1) throw InputError(fmt::format("audit: --jobs {}; expected a whole number >= 1", o.jobs));
+  if (o.update && o.why.empty())
+    throw InputError("audit --update: give --why \"TEXT\" (the reason is stored with the new baselines)");
+  if (!o.update && !o.why.empty()) throw InputError("audit: --why goes with --update");
+  if (o.update && !o.sets.empty())
+    throw InputError("audit --update with --set: the baselines are of the model as built; commit the change and update "
+                     "without --set");
+  if (!o.from.empty() && !o.sets.empty())
+    throw InputError("audit --from with --set: the outputs in --from were computed already; run without --from");
+  if (!o.from.empty() && !fs::is_directory(o.from))
+    throw InputError(fmt::format("audit --from {}: no such folder", o.from));
+  std::vector<SceneSetting> settings;
+  for (const auto& t : o.sets) settings.push_back(parse_scene_setting(t));
+  if (!o.update && !fs::is_directory(o.against))
+    throw InputError(fmt::format("audit --against {}: no such folder of baselines", o.against));
+  std::vector<const study::Study*> studies;
+  if (o.studies.empty()) {
+    for (const auto& s : study::registry()) studies.push_back(&s);
+  } else {
+    for (const auto& n : o.studies) {
+      if (n == "none") continue;
+      const study::Study* s = study::find_study(n);
+      if (!s) throw InputError(fmt::format("audit --studies: no study named '{}'; the studies are: {} (or none)", n, study_names()));
+      studies.push_back(s);
+    }
+  }
+
+  AuditResult res;
+  {
+    ScenePatchScope patch(settings);
+    std::unique_ptr<TempDir> tmp;
+    std::string runs = o.runs;
+    if (o.from.empty() && runs.empty() && !studies.empty()) {
+      tmp = std::make_unique<TempDir>();
+      runs = tmp->path;
+    }
+    if (o.verification) res.scopes.push_back(run_verification(o));
+    for (const study::Study* st : studies)
+      res.scopes.push_back(o.from.empty() ? run_one_study(o, *st, runs) : read_study_outputs(o, *st));
+
+    for (auto& s : res.scopes) {
+      const std::string path = baseline_path(o.against, s.scope, s.study ? o.size : "default");
+      std::unique_ptr<Baseline> base;
+      if (fs::exists(path)) {
+        base = std::make_unique<Baseline>(read_baseline(path));
+        s.has_baseline = true;
+        s.baseline_arch = base->arch;
+        s.baseline_commit = base->commit;
+        s.baseline_date = base->date;
+        s.baseline_why = base->why;
+      }
+      auto rows = compare(s.scope, base.get(), s.now);
+      res.rows.insert(res.rows.end(), rows.begin(), rows.end());
+      if (o.update) {
+        if (!s.error.empty())
+          say(o, fmt::format("{} stopped, its baseline is left as it was: {}", s.scope, s.error));
+        else
+          write_scope_baseline(o, s, base.get());
+      }
+    }
+    sort_rows(res.rows);
+    // the overlays read the runs' figure data: written before the temporary runs go
+    if (!o.report.empty()) write_audit_report(o, res);
+  }
+  return res;
+}
+
+}  // namespace dem2d::audit
