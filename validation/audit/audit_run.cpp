@@ -46,6 +46,24 @@ std::string utc_now() {
   return date;
 }
 
+std::string run_output(const std::string& cmd) {
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, f)) out += buf;
+    if (pclose(f) != 0) return "";
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+// The committer date of a commit of the source tree ("" when git or the commit is not there).
+std::string commit_date(std::string commit) {
+  if (const auto p = commit.find('+'); p != std::string::npos) commit.resize(p);
+  if (commit.empty() || commit.find_first_not_of("0123456789abcdef") != std::string::npos) return "";
+  return run_output("git -C '" + std::string(DEM2D_SOURCE_DIR) + "' show -s --format=%cI " + commit + " 2>/dev/null");
+}
+
 std::string study_names() {
   std::string s;
   for (const auto& st : study::registry()) s += (s.empty() ? "" : ", ") + st.name;
@@ -171,6 +189,12 @@ void write_scope_baseline(const AuditOptions& o, const ScopeRun& s, const Baseli
   b.commit = s.commit;
   b.date = utc_now();
   b.arch = build_arch();
+  if (!o.from.empty()) {
+    // values a study computed earlier: its commit's date; its build is not in its summary
+    const std::string d = commit_date(s.commit);
+    if (!d.empty()) b.date = d;
+    b.arch = "not recorded (read from " + s.run_dir + "/summary.json)";
+  }
   b.why = o.why;
   if (old) {
     b.history.push_back({old->date, old->commit, old->why});
