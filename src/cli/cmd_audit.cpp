@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 namespace dem2d::cli {
@@ -78,7 +79,7 @@ void add_audit(CLI::App& app) {
     fmt::print("audit: {} quantities: {} same bits, {} within band, {} MOVED, {} FAIL, {} GONE, {} new{}\n", r.rows.size(),
                r.count(audit::Verdict::same), r.count(audit::Verdict::within), r.count(audit::Verdict::moved),
                r.count(audit::Verdict::fail), r.count(audit::Verdict::gone), r.count(audit::Verdict::added),
-               o.report.empty() ? "" : "; report in " + o.report + "/report.md");
+               o.report.empty() ? "" : "; report in " + std::filesystem::proximate(o.report).string() + "/report.md");
     if (o.update) {
       fmt::print("audit: baselines written to {}\n", o.against);
       return;

@@ -48,7 +48,7 @@ std::string draw_overlay(const AuditOptions& o, const ScopeRun& s, const study::
       if (b.title == n.title && !b.x.empty())
         lines.push_back(plot::make_line("baseline: " + b.title, b.x, b.y, "lines dt 2 lc rgb '" + c + "'"));
     if (!n.x.empty()) {
-      const Curve t = thin(n, 4 * max_points);
+      const Curve t = thin(n, max_points);
       lines.push_back(plot::make_line("now: " + n.title, t.x, t.y, "lines lc rgb '" + c + "'"));
     }
   }
@@ -114,7 +114,9 @@ void write_audit_report(const AuditOptions& o, const AuditResult& r) {
     const std::string unit = row.unit.empty() || row.unit == "-" ? "" : " " + row.unit;
     md += fmt::format("| {}/{} | {} | {} | {} | {}{} | {} | {}{}{} | {} |\n", row.scope, md_cell(row.name), num(row.baseline),
                       num(row.now), std::isnan(row.change) ? "-" : fmt::format("{:+.3g}", row.change), num(row.band), unit,
-                      row.verdict == Verdict::added || row.verdict == Verdict::gone ? "-" : num(row.ratio),
+                      row.verdict == Verdict::added || row.verdict == Verdict::gone ? "-"
+                      : std::isinf(row.ratio)                                       ? "inf"
+                                                                                    : fmt::format("{:.3g}", row.ratio),
                       bad ? "**" : "", verdict_word(row.verdict), bad ? "**" : "", md_cell(row.band_origin));
   }
   md += "\n## Curves, baseline against now\n\n";
