@@ -1,5 +1,6 @@
 // The checksum a checkpoint group carries in its "checksum" attribute: FNV-1a over every
-// attribute but the checksum and every dataset, by name and value. Data written into space
+// attribute but the checksum and every dataset with its attributes (the "columns" that name
+// its values), by name and value. Data written into space
 // that an older checkpoint still names on disk (HDF5 reuses freed space) changes it, so such
 // a checkpoint is refused on resume (run/simulation.cpp, verified_checkpoint).
 #pragma once

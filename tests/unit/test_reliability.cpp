@@ -468,6 +468,17 @@ BOOST_AUTO_TEST_CASE(mutated_checkpoints_are_refused_never_a_signal) {
       {"probe_rows too long", "probe_rows", [&](h5::File& f) { f.set_attr(c, "probe_rows", std::vector<double>{1, 2, 3}); }},
       {"negative step", "step", [&](h5::File& f) { f.set_attr(c, "step", -5LL); }},
       {"unsigned change", "checksum", [&](h5::File& f) { auto v = doubles(f, "x"); v[0] += 1e-9; replace(f, "x", v); }, false},
+      // two names of the contact parameters swapped, values left: read by name it would resume
+      // with kn and ks exchanged; the checksum covers a dataset's attributes
+      {"unsigned swap of two column names", "checksum",
+       [&](h5::File& f) {
+         std::string cols = f.attr_string(c + "/pair_params", "columns");
+         const auto a = cols.find("kn"), b = cols.find("ks");
+         BOOST_REQUIRE(a != std::string::npos && b != std::string::npos);
+         std::swap(cols[a + 1], cols[b + 1]);
+         f.set_attr(c + "/pair_params", "columns", cols);
+       },
+       false},
   };
   for (const auto& m : mutations) {
     const std::string file = (d / "mutated.h5").string();
