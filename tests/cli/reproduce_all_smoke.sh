@@ -14,7 +14,7 @@ exe="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$exe" reproduce --list > "$tmp/list" || { echo "FAIL: reproduce --list"; exit 1; }
 cat "$tmp/list"
-for s in laws three_grains biaxial oedometer; do
+for s in laws three_grains biaxial oedometer stress_path; do
   grep -q "^$s " "$tmp/list" || { echo "FAIL: --list does not name $s"; exit 1; }
 done
 "$exe" reproduce all --size smoke --jobs 2 --out "$tmp" > "$tmp/log" 2>&1

@@ -1,8 +1,11 @@
-// The sample of the biaxial study (thesis 3.7): the recipe of its isotropic compression at
-// each study size. The oedometer study prepares the same sample (thesis 4.3.2: "The
-// simulation parameter are taken the same as for the biaxial test").
+// The sample and the test of the biaxial study (thesis 3.7) at each study size: the recipe of
+// its isotropic compression and the spec of its tests. The oedometer study prepares the same
+// sample (thesis 4.3.2: "The simulation parameter are taken the same as for the biaxial
+// test"); the stress-path study runs the same tests on it (thesis 5.9.2: "The same samples
+// that were used for both tests"), so its CBCT curves are the biaxial study's bits.
 #pragma once
 #include "sample/isotropic_compression.hpp"
+#include "validation/biaxial/biaxial_test.hpp"
 
 #include <string>
 
@@ -10,5 +13,20 @@ namespace dem2d::biaxial {
 
 // size: "smoke" (20 x 40 mm, about 430 grains) or "full" (6.12 x 12.24 cm, 4006 grains).
 sample::Recipe recipe_for(const std::string& size);
+
+// Quasi-static loading: inertial number I = eps_dot d_mean sqrt(rho / sigma_3) (GDR MiDi
+// 2004) at the lowest confinement of the study, 50 kPa, where I is largest.
+inline constexpr double target_inertial_number = 1e-4;
+// dt = eps sqrt(m_min / kn) (thesis eq. 2.27) with eps = 0.1: the thesis's "50 steps per
+// period" reading (2 pi sqrt(m_min / (2 kn)) / dt = 44 steps per period of the stiffest
+// normal oscillator); its "eps close to 1/50" reading is 2 pi smaller.
+inline constexpr double study_eps = 0.1;
+// The residual state: the mean over the last 10 % of axial strain.
+inline constexpr double residual_window = 0.10;
+
+// The conventional test of the study at confinement sigma3 [Pa]: strain rate from
+// target_inertial_number at 50 kPa, 30 % of axial strain, a row every 0.025 % (full) or
+// 0.05 % (smoke), named "s3_<kPa>kPa".
+TestSpec test_spec_for(const std::string& size, double sigma3);
 
 }  // namespace dem2d::biaxial

@@ -3,6 +3,7 @@
 // here comes from the StudyResult of the run; the thesis's numbers come from the constants
 // in biaxial_study.cpp through the metrics.
 #include "validation/biaxial/biaxial_study.hpp"
+#include "validation/biaxial/mohr_plot.hpp"
 
 #include "io/h5_file.hpp"
 #include "plot/gnuplot.hpp"
@@ -67,53 +68,6 @@ plot::Line line_of(const TestResult& t, const std::string& title, const std::str
 const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a"};
 
 // ------------------------------------------------------------------------------- figures
-
-// Mohr circles (upper halves) and the envelope tau = c + sigma tan(phi), equal axes so
-// the circles stay round (thesis Figs. 3.20 and 5.23).
-void plot_mohr(const std::vector<Circle>& cs, const std::vector<std::string>& labels, const Envelope& e,
-               const std::string& what, const std::string& out_png) {
-  const plot::OutputFiles f = plot::prepare_output(out_png);
-  fmt::memory_buffer b;
-  auto out = std::back_inserter(b);
-  double smax = 0, tmax = 0;
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (k) fmt::format_to(out, "\n\n");
-    fmt::format_to(out, "# circle {}: sigma [kPa], tau [kPa] (s1 = {:.6g}, s3 = {:.6g} kPa)\n", labels[k],
-                   cs[k].s1 / 1e3, cs[k].s3 / 1e3);
-    const double c = 0.5 * (cs[k].s1 + cs[k].s3) / 1e3, rad = 0.5 * (cs[k].s1 - cs[k].s3) / 1e3;
-    for (int j = 0; j <= 180; ++j) {
-      const double a = pi * j / 180.0;
-      fmt::format_to(out, "{:.9g} {:.9g}\n", c + rad * std::cos(a), rad * std::sin(a));
-    }
-    smax = std::max(smax, cs[k].s1 / 1e3);
-    tmax = std::max(tmax, rad);
-  }
-  const double tphi = std::tan(e.phi_deg * pi / 180.0);
-  fmt::format_to(out, "\n\n# envelope: tau = c + sigma tan(phi), phi = {:.6g} deg, c = {:.6g} kPa\n", e.phi_deg,
-                 e.c / 1e3);
-  const double x1 = 1.08 * smax;
-  fmt::format_to(out, "{:.9g} {:.9g}\n{:.9g} {:.9g}\n", 0.0, e.c / 1e3, x1, e.c / 1e3 + x1 * tphi);
-  fmt::format_to(out, "\n\n# tangent points: sigma [kPa], tau [kPa]\n");
-  const double sphi = std::sin(e.phi_deg * pi / 180.0), cphi = std::cos(e.phi_deg * pi / 180.0);
-  for (const auto& c : cs) {
-    const double s = 0.5 * (c.s1 + c.s3) / 1e3, rad = 0.5 * (c.s1 - c.s3) / 1e3;
-    fmt::format_to(out, "{:.9g} {:.9g}\n", s - rad * sphi, rad * cphi);
-  }
-  std::string set = fmt::format(
-      "set size ratio -1\nset xrange [0:{:.6g}]\nset yrange [0:{:.6g}]\nset xlabel 'normal stress sigma [kPa]'\n"
-      "set ylabel 'shear stress tau [kPa]'\nset title {}\nset grid\nset key below\n",
-      x1, std::max(1.35 * tmax, e.c / 1e3 + x1 * tphi * 0.8), plot::quote(what));
-  std::string plot = "plot ";
-  for (std::size_t k = 0; k < cs.size(); ++k)
-    plot += fmt::format("datafile index {} using 1:2 with lines lw 2 lc rgb '{}' title {}, ", k, colours[k % 4],
-                        plot::quote(labels[k]));
-  plot += fmt::format(
-      "datafile index {} using 1:2 with lines lw 2 dt 2 lc rgb 'black' title {}, datafile index {} using 1:2 with "
-      "points pt 7 ps 1 lc rgb 'black' notitle",
-      cs.size(), plot::quote(fmt::format("envelope: phi = {:.2f} deg, c = {:.2f} kPa", e.phi_deg, e.c / 1e3)),
-      cs.size() + 1);
-  plot::render(f, fmt::to_string(b), set, plot);
-}
 
 // The grains coloured by the rotation accumulated since the start of shearing. The colour
 // range is clipped at the 98th percentile of |rotation| so the few rattlers that spin freely
@@ -716,8 +670,8 @@ study::Text write_report(const StudyResult& R, double wall_s) {
                    dir + "/fig_3_19_q_axial.png", false, false, "deviatoric stress against axial strain");
   plot::plot_lines(ev, "axial strain [%]", "volumetric strain (dilation > 0) [%]",
                    dir + "/fig_3_20_volumetric_axial.png", false, false, "volumetric strain against axial strain");
-  plot_mohr(pk, labels, R.peak, "Mohr circles at peak", dir + "/fig_3_20_mohr_peak.png");
-  plot_mohr(rs, labels, R.residual,
+  plot_mohr({{"", pk, labels, R.peak}}, "Mohr circles at peak", dir + "/fig_3_20_mohr_peak.png");
+  plot_mohr({{"", rs, labels, R.residual}},
             fmt::format("Mohr circles at the residual state (last {:.0f} % of axial strain)", 100 * R.residual_window),
             dir + "/fig_5_23_mohr_residual.png");
 

@@ -39,51 +39,20 @@ constexpr double thesis_phi_peak = thesis::phi_peak;
 constexpr double thesis_c = thesis::c;
 constexpr double thesis_phi_c = thesis::phi_c;
 
-// Quasi-static loading: inertial number I = eps_dot d_mean sqrt(rho / sigma_3) (GDR MiDi
-// 2004) at the lowest confinement, where I is largest; quasi-static below 1e-3.
-constexpr double target_inertial_number = 1e-4;
 // The rate check runs the middle confinement at this fraction of the rate (slower: if the
 // result does not move, the chosen rate is already in the quasi-static limit).
 constexpr double rate_check_factor = 0.5;
-// dt = eps sqrt(m_min / kn) (thesis eq. 2.27) with eps = 0.1: the thesis's "50 steps per
-// period" reading (2 pi sqrt(m_min / (2 kn)) / dt = 44 steps per period of the stiffest
-// normal oscillator); its "eps close to 1/50" reading is 2 pi smaller. The time-step check
-// halves eps on the smoke sample.
-constexpr double study_eps = 0.1;
+// The time-step check halves eps (biaxial_recipe.hpp) on the smoke sample.
 constexpr double eps_check_factor = 0.5;
 
 struct Plan {
   sample::Recipe recipe;
-  double strain_rate = 0;
-  double max_axial_strain = 0.3;
-  double record_every = 2.5e-4;
-  double residual_window = 0.10;  // residual state: mean over the last 10 % of axial strain
+  double residual_window = 0;
 };
 
-Plan plan_for(const std::string& size) {
-  Plan p;
-  p.recipe = recipe_for(size);
-  const double d_mean = 0.5 * (p.recipe.dmin + p.recipe.dmax);
-  p.strain_rate = target_inertial_number / (d_mean * std::sqrt(p.recipe.density / thesis_sigma3[0]));
-  // The deviator leaves the peak by 5 % and ends its softening by about 10 % of axial strain;
-  // after that it fluctuates with a period of a few percent (a shear band reorganising), so
-  // the test runs to 30 % and the residual state is the mean over its last 10 %.
-  p.max_axial_strain = 0.3;
-  p.record_every = size == "full" ? 2.5e-4 : 5e-4;
-  p.residual_window = 0.10;
-  return p;
-}
+Plan plan_for(const std::string& size) { return {recipe_for(size), residual_window}; }
 
-TestSpec base_spec(const Plan& p, double sigma3) {
-  TestSpec s;
-  s.name = fmt::format("s3_{:.0f}kPa", sigma3 / 1e3);
-  s.sigma3 = sigma3;
-  s.strain_rate = p.strain_rate;
-  s.max_axial_strain = p.max_axial_strain;
-  s.eps = study_eps;
-  s.record_every = p.record_every;
-  return s;
-}
+TestSpec base_spec(const std::string& size, double sigma3) { return test_spec_for(size, sigma3); }
 
 // ---------------------------------------------------------------------------------------
 // Reductions
@@ -429,9 +398,9 @@ study::Report run(const Options& opt) {
   }
 
   std::vector<Job> jobs;
-  for (double s3 : thesis::sigma3) jobs.push_back({&R.sample, base_spec(plan, s3), "main", s3 / 1e5});
+  for (double s3 : thesis::sigma3) jobs.push_back({&R.sample, base_spec(opt.size, s3), "main", s3 / 1e5});
   {
-    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.strain_rate *= rate_check_factor;
     jobs.push_back({&R.sample, s, "rate_check", 1.0 / rate_check_factor});
   }
@@ -440,20 +409,20 @@ study::Report run(const Options& opt) {
   // chapter 3 read literally: no rolling resistance), psi = 1, each grain's own radius as
   // the lever of eq. 4.6 (R1b), and rough platens (wall friction = grain friction).
   {
-    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.eps *= eps_check_factor;
     jobs.push_back({&R.sample, s, "eps_check", 1.0 / eps_check_factor});
   }
   for (double psi : {0.0, 1.0}) {
-    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.grain_contact.rolling.psi = psi;
     jobs.push_back({&R.sample, s, psi == 0.0 ? "psi_0" : "psi_1", 1.0});
   }
   {
-    TestSpec s = base_spec(plan, thesis_sigma3[1]);
+    TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.lever = RollingLeverKind::own;
     jobs.push_back({&R.sample, s, "lever_own", 1.0});
-    TestSpec u = base_spec(plan, thesis_sigma3[1]);
+    TestSpec u = base_spec(opt.size, thesis_sigma3[1]);
     u.rough_platens = true;
     jobs.push_back({&R.sample, u, "rough_platens", 1.0});
   }
@@ -462,9 +431,8 @@ study::Report run(const Options& opt) {
   const sample::Prepared* small_sample = full ? &R.smoke_sample : &R.sample;
   const double small = full ? double(R.smoke_sample.grains.size()) / double(R.sample.grains.size()) : 1.0;
   {
-    const Plan& sp = full ? smoke_plan : plan;
-    if (full) jobs.push_back({small_sample, base_spec(sp, thesis_sigma3[1]), "small_ref", small});
-    TestSpec u = base_spec(sp, thesis_sigma3[1]);
+    if (full) jobs.push_back({small_sample, base_spec(full ? std::string("smoke") : opt.size, thesis_sigma3[1]), "small_ref", small});
+    TestSpec u = base_spec(full ? std::string("smoke") : opt.size, thesis_sigma3[1]);
     u.grain_contact.tangential.mu_k = u.grain_contact.tangential.mu_s;
     jobs.push_back({small_sample, u, "sens_no_stick_slip", small});
   }

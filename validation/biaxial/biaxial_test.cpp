@@ -37,7 +37,7 @@ ContactParams smooth_wall_contact() {
 
 const std::vector<std::string>& row_columns() {
   static const std::vector<std::string> c = {
-      "t", "eps_a", "eps_v", "eps_l", "sigma1", "sigma3", "q", "p", "lw_s1", "lw_s2", "lw_angle",
+      "t", "target3", "eps_a", "eps_v", "eps_l", "sigma1", "sigma3", "q", "p", "lw_s1", "lw_s2", "lw_angle",
       "porosity", "coordination", "sliding_fraction", "inertial_number", "kinetic_energy",
       "rotational_energy", "overlap_ratio", "rolling_lever", "rolling_mob_median", "rolling_at_cap",
       "friction_mob_median"};
@@ -45,7 +45,7 @@ const std::vector<std::string>& row_columns() {
 }
 
 std::vector<double> row_values(const Row& r) {
-  return {r.t, r.eps_a, r.eps_v, r.eps_l, r.sigma1, r.sigma3, r.q, r.p, r.lw_s1, r.lw_s2,
+  return {r.t, r.target3, r.eps_a, r.eps_v, r.eps_l, r.sigma1, r.sigma3, r.q, r.p, r.lw_s1, r.lw_s2,
           r.lw_angle, r.porosity, r.coordination, r.sliding_fraction, r.inertial_number,
           r.kinetic_energy, r.rotational_energy, r.overlap_ratio, r.rolling_lever, r.rolling_mob_median,
           r.rolling_at_cap, r.friction_mob_median};
@@ -124,6 +124,12 @@ void validate(const TestSpec& s, const sample::Prepared& p) {
   need(s.eps > 0, "eps", s.eps, "> 0");
   need(s.record_every > 0 && s.record_every < s.max_axial_strain, "record_every", s.record_every,
        "in (0, max_axial_strain)");
+  if (s.path == StressPath::lateral_unloading) {
+    need(s.unloading_rate > 0 && std::isfinite(s.unloading_rate), "unloading_rate", s.unloading_rate, "> 0 1/s");
+    need(s.lateral_floor >= 0 && s.lateral_floor < 1, "lateral_floor", s.lateral_floor, "in [0, 1)");
+    need(s.max_lateral_strain > 0 && s.max_lateral_strain < 0.5, "max_lateral_strain", s.max_lateral_strain,
+         "in (0, 0.5)");
+  }
   need(p.walls.size() == 4, "number of sample walls", double(p.walls.size()), "4 (left, right, bottom, top)");
   need(p.grains.size() > 0, "number of grains", 0.0, "> 0");
 }
@@ -197,8 +203,13 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
                     e.unbalanced));
   });
 
-  // --- 2. shearing: platens at +-v/2, lateral walls keep sigma_3
-  double H0 = 0, W0 = 0, A0 = 0, t_start = 0;
+  // --- 2. shearing. CBCT: platens at +-v/2, lateral walls keep sigma_3. BUCT: platens keep
+  // sigma_0, the lateral target falls.
+  const bool unloading = spec.path == StressPath::lateral_unloading;
+  auto lateral_target = [&](double t) {
+    return unloading ? spec.sigma3 * std::max(spec.lateral_floor, 1.0 - spec.unloading_rate * t) : spec.sigma3;
+  };
+  double H0 = 0, W0 = 0, A0 = 0, t_start = 0, t_prev_row = 0, ea_prev = 0, el_prev = 0;
   long long step_start = 0, per_row = 1, per_snap = 0;
   double acc_s1 = 0, acc_s3 = 0;
   long long acc_n = 0;
@@ -220,13 +231,24 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
     W0 = bs.w();
     A0 = H0 * W0;
     const double v = spec.strain_rate * H0;
-    ww.walls[wall_bottom].motion = WallMotionKind::translate;
-    ww.walls[wall_bottom].pieces = {VelocityPiece{0.0, Vec2(0.0, 0.5 * v)}};
-    ww.walls[wall_top].motion = WallMotionKind::translate;
-    ww.walls[wall_top].pieces = {VelocityPiece{0.0, Vec2(0.0, -0.5 * v)}};
-    // The lateral walls need about eps_dot W0 / 2 (more while the sample dilates); the cap
-    // only bounds them if they lose their contacts.
-    for (int k : {wall_left, wall_right}) ww.walls[k].servo.max_speed = v;
+    if (!unloading) {
+      ww.walls[wall_bottom].motion = WallMotionKind::translate;
+      ww.walls[wall_bottom].pieces = {VelocityPiece{0.0, Vec2(0.0, 0.5 * v)}};
+      ww.walls[wall_top].motion = WallMotionKind::translate;
+      ww.walls[wall_top].pieces = {VelocityPiece{0.0, Vec2(0.0, -0.5 * v)}};
+      // The lateral walls need about eps_dot W0 / 2 (more while the sample dilates); the cap
+      // only bounds them if they lose their contacts.
+      for (int k : {wall_left, wall_right}) ww.walls[k].servo.max_speed = v;
+    } else {
+      // BUCT: the platens stay servo-controlled at sigma_0 (delta sigma_1 = 0), free to follow
+      // the height the sample takes (the cap only bounds them if they lose their contacts);
+      // the lateral walls follow a falling target, at most at eps_dot W0 / 2 each, so that
+      // past failure, when the sample can no longer hold the target, the test goes on at
+      // that lateral strain rate instead of collapsing: the loading becomes strain-controlled
+      // and shows any softening.
+      for (int k : {wall_bottom, wall_top}) ww.walls[k].servo.max_speed = v;
+      for (int k : {wall_left, wall_right}) ww.walls[k].servo.max_speed = 0.5 * spec.strain_rate * W0;
+    }
     std::fill(ww.g.rot_accum.begin(), ww.g.rot_accum.end(), 0.0);  // Fig. 3.18: rotation during shear
     t_start = ww.t;
     step_start = ww.step;
@@ -250,6 +272,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
     }
     Row r{};
     r.t = ww.t - t_start;
+    r.target3 = lateral_target(r.t);
     r.eps_a = (H0 - b.h()) / H0;
     r.eps_v = (b.h() * b.w() - A0) / A0;
     r.eps_l = (b.w() - W0) / W0;
@@ -294,8 +317,15 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
     r.rolling_lever = nc ? lev / double(nc) : 0.0;
     r.coordination = 2.0 * double(nc) / double(ww.n_grains());
     r.sliding_fraction = nc ? double(ns) / double(nc) : 0.0;
-    r.inertial_number = r.sigma3 > 0 ? spec.strain_rate * res.d_mean * std::sqrt(rc.density / r.sigma3)
-                                     : std::nan("");
+    double rate = spec.strain_rate;
+    if (unloading) {
+      const double dtr = r.t - t_prev_row;
+      rate = dtr > 0 ? std::max(std::abs(r.eps_a - ea_prev), std::abs(r.eps_l - el_prev)) / dtr : 0.0;
+      t_prev_row = r.t;
+      ea_prev = r.eps_a;
+      el_prev = r.eps_l;
+    }
+    r.inertial_number = r.sigma3 > 0 ? rate * res.d_mean * std::sqrt(rc.density / r.sigma3) : std::nan("");
     r.kinetic_energy = ww.kinetic_energy();
     r.rotational_energy = 0;
     for (std::size_t i = 0; i < ww.n_grains(); ++i) {
@@ -309,16 +339,22 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
       res.peak = take_snapshot(ww, r.eps_a, r.q);
     }
     if (per_snap && k % per_snap == 0) res.extra.push_back(take_snapshot(ww, r.eps_a, r.q));
-    if (r.eps_a >= spec.max_axial_strain) {
+    if (unloading ? r.eps_l >= spec.max_lateral_strain || r.eps_a >= spec.max_axial_strain
+                  : r.eps_a >= spec.max_axial_strain) {
       done = true;
       res.end = take_snapshot(ww, r.eps_a, r.q);
     }
   };
   shear.done = [&]() {
+    if (unloading) {
+      const double target = lateral_target(w.t - t_start);
+      for (int k : {wall_left, wall_right}) w.walls[k].servo.target_stress = target;
+    }
     if (!res.rows.empty()) {
       const Row& r = res.rows.back();
-      say(fmt::format("{}: eps_a = {:.4f}, q = {:.1f} kPa, sigma3 = {:.1f} kPa, eps_v = {:+.4f}, {:.0f} steps/s",
-                      spec.name, r.eps_a, r.q / 1e3, r.sigma3 / 1e3, r.eps_v,
+      say(fmt::format("{}: eps_a = {:.4f}, eps_l = {:.4f}, q = {:.1f} kPa, sigma3 = {:.1f} kPa, eps_v = {:+.4f}, "
+                      "{:.0f} steps/s",
+                      spec.name, r.eps_a, r.eps_l, r.q / 1e3, r.sigma3 / 1e3, r.eps_v,
                       double(w.step) / std::chrono::duration<double>(clock::now() - t0).count()));
     }
     return done;

@@ -1,8 +1,11 @@
-// One conventional biaxial compression test (CBCT, thesis 3.7, Fig. 3.17) on a prepared
-// sample: friction switched on (Table 3.3, stick-slip, shifted-normal rolling resistance),
-// isotropic consolidation from the preparation pressure to sigma_3 on four servo-controlled
-// walls, then the platens move towards each other at a constant speed while the lateral walls
-// hold sigma_3. Everything the report needs is recorded here; nothing is written to disk.
+// One biaxial test on a prepared sample: friction switched on (Table 3.3, stick-slip,
+// shifted-normal rolling resistance), isotropic consolidation from the preparation pressure
+// to sigma_3 on four servo-controlled walls, then one of two stress paths (thesis Fig. 5.20):
+//  - compression (CBCT, thesis 3.7, Fig. 3.17, path OA): the platens move towards each other
+//    at a constant speed while the lateral walls hold sigma_3;
+//  - lateral unloading (BUCT, thesis 5.9.2, path OE): the platens hold sigma_1 = sigma_3 of
+//    the consolidation while the lateral walls' target stress falls at a constant rate.
+// Everything the report needs is recorded here; nothing is written to disk.
 #pragma once
 #include "contact/contact_params.hpp"
 #include "sample/isotropic_compression.hpp"
@@ -21,11 +24,25 @@ ContactParams table_3_3_contact();
 // the walls measure). The thesis does not say; this is our choice.
 ContactParams smooth_wall_contact();
 
+enum class StressPath {
+  compression,        // CBCT: delta sigma_1 > 0, delta sigma_3 = 0
+  lateral_unloading,  // BUCT: delta sigma_1 = 0, delta sigma_3 < 0
+};
+
 struct TestSpec {
   std::string name;              // e.g. "s3_100kPa"
-  double sigma3 = 100e3;         // [Pa] confining stress held by the lateral walls
-  double strain_rate = 0.3;      // [1/s] platen closing speed / height at the start of shearing
+  StressPath path = StressPath::compression;
+  double sigma3 = 100e3;         // [Pa] confining stress held by the lateral walls (BUCT: the
+                                 // isotropic stress sigma_0 of the consolidation, then sigma_1)
+  double strain_rate = 0.3;      // [1/s] platen closing speed / height at the start of shearing;
+                                 // BUCT: the cap on the lateral strain rate (the lateral walls
+                                 // move out at most at strain_rate W0 / 2 each)
   double max_axial_strain = 0.2;
+  // BUCT only: the lateral target falls as sigma_0 (1 - unloading_rate t), t from the start of
+  // the path, down to lateral_floor sigma_0; the test ends at max_lateral_strain (W - W0)/W0.
+  double unloading_rate = 2.0;     // [1/s]
+  double lateral_floor = 0.05;
+  double max_lateral_strain = 0.15;
   double eps = 0.1;              // dt = eps sqrt(m_min / kn) (thesis eq. 2.27)
   double record_every = 2.5e-4;  // axial strain between two recorded rows
   ContactParams grain_contact = table_3_3_contact();
@@ -51,6 +68,7 @@ struct TestSpec {
 // over the steps since the previous row (the per-step loads are noisy at the grain scale).
 struct Row {
   double t;          // time since the start of shearing [s]
+  double target3;    // the lateral walls' target stress [Pa] (sigma_3 of the spec for a CBCT)
   double eps_a;      // axial strain (H0 - H) / H0
   double eps_v;      // volumetric strain (A - A0) / A0, dilation positive (as thesis Fig. 3.20)
   double eps_l;      // lateral strain (W - W0) / W0, extension positive
@@ -61,7 +79,8 @@ struct Row {
   double porosity;
   double coordination;      // Z = 2 Nc / N (grain-grain contacts)
   double sliding_fraction;  // grain-grain contacts that slipped in the step of the row
-  double inertial_number;   // eps_dot d_mean sqrt(rho / sigma3), measured sigma3
+  double inertial_number;   // eps_dot d_mean sqrt(rho / sigma3), measured sigma3 (BUCT: eps_dot the
+                            // larger of the measured axial and lateral rates since the last row)
   double kinetic_energy;    // [J/m]
   double rotational_energy; // the part of it in rotation, sum I omega^2 / 2 [J/m]
   double overlap_ratio;     // mean delta / r_h over grain-grain contacts (r_h harmonic mean radius)

@@ -6,6 +6,7 @@
 #include "validation/study/progress.hpp"
 #include "validation/study/report_writer.hpp"
 #include "validation/study/sample_cache.hpp"
+#include "validation/study/summary_reader.hpp"
 
 #include <fmt/format.h>
 #include <gsl/gsl_fit.h>
@@ -63,22 +64,9 @@ TestSpec base_spec(const std::string& name, std::vector<double> path, double rat
 
 // phi_peak of the biaxial study (its summary.json beside ours, else the committed one).
 double biaxial_phi_peak(const std::string& out, std::string& source) {
-  const std::string here = (std::filesystem::path(out) / ".." / "biaxial" / "summary.json").lexically_normal().string();
-  const std::string repo = std::string(DEM2D_SOURCE_DIR) + "/reports/biaxial/summary.json";
-  for (const std::string& p : {here, repo}) {
-    std::ifstream f(p);
-    if (!f) continue;
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string text = ss.str();
-    std::smatch m;
-    static const std::regex re("\"name\": \"phi_peak\", \"value\": ([-0-9.eE+]+)");
-    if (!std::regex_search(text, m, re)) continue;
-    std::smatch sz;
-    static const std::regex size_re("\"size\": \"([a-z]+)\"");
-    const std::string size = std::regex_search(text, sz, size_re) ? sz[1].str() : "?";
-    source = fmt::format("reports/biaxial/summary.json ({} size{})", size, p == here ? ", beside this report" : "");
-    return std::stod(m[1].str());
+  if (const auto m = study::read_study_metric(out, "biaxial", "phi_peak")) {
+    source = m->source;
+    return m->value;
   }
   source = "none found: phi = 30 deg";
   return thesis::phi_deg;
