@@ -632,8 +632,10 @@ study::Text words(const StudyResult& R) {
 }  // namespace
 
 study::Study study() {
-  return {"stress_path", "CBCT against biaxial compression by unloading (BUCT), Mohr envelopes, Rankine",
-          "5.9, Figs 5.20-5.23, Table 5.3", run, nullptr};
+  study::Study s{"stress_path", "CBCT against biaxial compression by unloading (BUCT), Mohr envelopes, Rankine",
+                 "5.9, Figs 5.20-5.23, Table 5.3", run, nullptr};
+  s.overlay = {{"fig_5_20_stress_paths", {}}, {"fig_5_22_volumetric", {}}};  // q against p; eps_v against strain
+  return s;
 }
 
 }  // namespace dem2d::stress_path
