@@ -24,6 +24,11 @@ struct AuditArgs {
   bool quiet = false;
   bool skip_verification = false;
 };
+// A path under the working folder relative to it, any other as given.
+std::string shown_path(const std::string& p) {
+  const std::string rel = std::filesystem::proximate(p).string();
+  return rel.rfind("..", 0) == 0 ? p : rel;
+}
 }  // namespace
 
 void add_audit(CLI::App& app) {
@@ -79,7 +84,7 @@ void add_audit(CLI::App& app) {
     fmt::print("audit: {} quantities: {} same bits, {} within band, {} MOVED, {} FAIL, {} GONE, {} new{}\n", r.rows.size(),
                r.count(audit::Verdict::same), r.count(audit::Verdict::within), r.count(audit::Verdict::moved),
                r.count(audit::Verdict::fail), r.count(audit::Verdict::gone), r.count(audit::Verdict::added),
-               o.report.empty() ? "" : "; report in " + std::filesystem::proximate(o.report).string() + "/report.md");
+               o.report.empty() ? "" : "; report in " + shown_path(o.report) + "/report.md");
     if (o.update) {
       fmt::print("audit: baselines written to {}\n", o.against);
       return;

@@ -190,10 +190,25 @@ void write_scope_baseline(const AuditOptions& o, const ScopeRun& s, const Baseli
   b.date = utc_now();
   b.arch = build_arch();
   if (!o.from.empty()) {
-    // values a study computed earlier: its commit's date; its build is not in its summary
-    const std::string d = commit_date(s.commit);
-    if (!d.empty()) b.date = d;
-    b.arch = "not recorded (read from " + s.run_dir + "/summary.json)";
+    // Values a study computed earlier. Of this source tree: its build is this one, its date the
+    // summary's; of another commit: that commit's date, and the build is not in the summary.
+    auto base_of = [](const std::string& c) { return c.substr(0, c.find('+')); };
+    if (base_of(s.commit) == base_of(study::source_commit())) {
+      std::error_code ec;
+      const auto t = fs::last_write_time(s.run_dir + "/summary.json", ec);
+      if (!ec) {
+        const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
+            t - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
+        const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
+        char date[32];
+        std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&tt));
+        b.date = date;
+      }
+    } else {
+      const std::string d = commit_date(s.commit);
+      if (!d.empty()) b.date = d;
+      b.arch = "not recorded (read from the study's summary.json)";
+    }
   }
   b.why = o.why;
   if (old) {
