@@ -32,7 +32,9 @@ biaxial::TestResult rigid_plastic_buct(double sigma0, double K, double r = 2.0) 
     row.target3 = sigma0 * std::max(0.05, 1.0 - r * row.t);
     const bool flowing = row.target3 < K * sigma0;
     row.sigma3 = flowing ? K * sigma0 : row.target3;
-    row.sigma1 = sigma0;
+    // one slip event after failure (eps_l near 17 %, outside every reading window): the platens
+    // unloaded by 10 % for a row
+    row.sigma1 = k == 900 ? 0.9 * sigma0 : sigma0;
     el += flowing ? 3e-4 : 1e-5;
     row.eps_l = el;
     row.eps_a = 0.5 * el;
@@ -70,8 +72,12 @@ BOOST_AUTO_TEST_CASE(buct_failure_is_the_rankine_active_state_of_a_rigid_plastic
       BOOST_CHECK_CLOSE(s.circles[c].s3, K * s0, 1e-9);
     }
   }
-  // sigma_1 held exactly; dilation once flowing, a contraction of 1e-5 before
+  // sigma_1 held exactly while stress-controlled; the slip event is counted after the flow point
   BOOST_CHECK_SMALL(s.sigma1_max_dev, 1e-12);
+  BOOST_CHECK_CLOSE(s.sigma1_dev_post_max, 0.1, 1e-9);
+  BOOST_CHECK_EQUAL(s.sigma1_rows_post_above_5pct, 1u);
+  BOOST_CHECK_CLOSE(s.sigma1_dev_post_mean, 0.1 / double(1000 - k_flow + 1), 1e-9);
+  // dilation once flowing, a contraction of 1e-5 before
   BOOST_CHECK_CLOSE(s.eps_v_min, -1e-5, 1e-9);
   BOOST_CHECK_GT(s.eps_v_end, 0.0);
   BOOST_CHECK_CLOSE(s.q_end, s.q_max, 1e-9);  // a plateau: no distinct peak

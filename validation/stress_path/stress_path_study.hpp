@@ -50,7 +50,11 @@ struct BuctSummary {
   double q_end = 0;  // mean q over the last 2 % of lateral strain
   double eps_v_min = 0, eps_v_end = 0, eps_l_end = 0, eps_a_end = 0;
   double dilating_fraction = 0;  // of the rows after the first 0.2 % of lateral strain: eps_v > 0
-  double sigma1_max_dev = 0;     // largest |sigma_1 - sigma_0| / sigma_0 over the rows
+  // |sigma_1 - sigma_0| / sigma_0: the largest before the flow point (the stress-controlled
+  // path), and after it the mean, the largest and the rows above 5 % (slip events of the
+  // failing sample unload the platens for a row or two before their servo catches up)
+  double sigma1_max_dev = 0, sigma1_dev_post_mean = 0, sigma1_dev_post_max = 0;
+  std::size_t sigma1_rows_post_above_5pct = 0;
   double inertial_max = 0;       // over the rows
   // contacts at the q_max row (biaxial::Row): median |Ft| / (mu_s Fn), median |M| / (lambda Fn),
   // fraction at the rolling cap, fraction sliding
