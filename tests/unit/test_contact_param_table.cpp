@@ -6,6 +6,7 @@
 #include "test_support.hpp"
 #include "contact/contact_param_table.hpp"
 #include "io/h5_file.hpp"
+#include "run/checkpoint_checksum.hpp"
 #include "run/checkpoint_columns.hpp"
 #include "run/simulation.hpp"
 #include "sample/sample_file.hpp"
@@ -301,6 +302,8 @@ BOOST_AUTO_TEST_CASE(checkpoint_with_two_parameters_swapped_is_read_by_name_or_r
     std::string swapped = names;
     swapped.replace(swapped.find("kn,ks,"), 6, "ks,kn,");
     f.set_attr("/checkpoint/pair_params", "columns", swapped);
+    // the checksum covers the column names: signed again, so that the reading by name is reached
+    f.set_attr("/checkpoint", "checksum", checkpoint_checksum(f, "/checkpoint"));
   }
   {
     Simulation r = resume(s, file);
@@ -314,6 +317,7 @@ BOOST_AUTO_TEST_CASE(checkpoint_with_two_parameters_swapped_is_read_by_name_or_r
     std::string renamed = names;
     renamed.replace(renamed.find("psi"), 3, "phi");
     f.set_attr("/checkpoint/pair_params", "columns", renamed);
+    f.set_attr("/checkpoint", "checksum", checkpoint_checksum(f, "/checkpoint"));
   }
   const std::string e = error_of([&] { resume(s, file); });
   BOOST_TEST(contains(e, "/checkpoint/pair_params' has the columns"), e);
