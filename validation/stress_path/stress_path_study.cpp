@@ -411,7 +411,13 @@ study::Report run(const study::Options& opt) {
     }
   }
   std::vector<Job> own;
-  for (const auto& s : R.cbct_sum) own.push_back({buct_spec(opt.size, s.sigma1_peak), "own", s.sigma1_peak});
+  for (const auto& s : R.cbct_sum) {
+    // named by its CBCT, not by sigma_0: a model change moves sigma_0 and must not rename the
+    // test's metrics (dem2d audit compares them by name)
+    biaxial::TestSpec b = buct_spec(opt.size, s.sigma1_peak);
+    b.name = "buct_from_" + s.name;
+    own.push_back({b, "own", s.sigma1_peak});
+  }
   std::vector<TestResult> done2 = run_jobs(own, R.sample, opt);
   // own set first, in ascending sigma_0
   std::vector<TestResult> bt;
