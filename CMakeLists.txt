@@ -129,6 +129,10 @@ foreach(t ${DEM2D_CLI_TESTS})
   get_filename_component(tn ${t} NAME_WE)
   add_test(NAME cli_${tn} COMMAND bash ${t} $<TARGET_FILE:dem2d> ${CMAKE_SOURCE_DIR})
 endforeach()
+# The Slurm test skips (exit 77) where Slurm and munge are not installed or it is not root.
+if(TEST cli_slurm_reproduce)
+  set_tests_properties(cli_slurm_reproduce PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # Install rules, the CMake package (find_package(dem2d)) and the Debian packages.
 include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)

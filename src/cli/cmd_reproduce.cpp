@@ -1,9 +1,17 @@
 // dem2d reproduce STUDY | all | --list  [--size smoke|full] [--jobs N] [--out DIR] [--reuse-sample]
+//                                      [--seeds K] [--rerun]
+// dem2d reproduce STUDY --plan [--ids] | --run ID | --assemble   (same --size, --seeds, --out)
 // Runs the thesis's studies end to end and writes each report (figures, data, summary.json,
 // report.md) to reports/<study>/ of the source tree, or to --out; then rewrites the index of
-// the thesis, reports/README.md (validation/study/thesis_index.hpp).
+// the thesis, reports/README.md (validation/study/thesis_index.hpp). A study is a plan of
+// independent runs (validation/study/run_plan.hpp: one per sample seed), run here one after
+// the other, skipping those already complete, or one by one elsewhere (--run: a Slurm array
+// task, GNU parallel), then assembled (validation/study/ensemble.hpp).
 #include "cli/commands.hpp"
 #include "core/types.hpp"
+#include "validation/study/ensemble.hpp"
+#include "validation/study/progress.hpp"
+#include "validation/study/run_plan.hpp"
 #include "validation/study/study.hpp"
 #include "validation/study/thesis_index.hpp"
 
@@ -25,6 +33,9 @@ struct ReproduceArgs {
   bool reuse_sample = false;
   bool quiet = false;
   bool list = false;
+  int seeds = 1;
+  bool plan = false, ids = false, assemble = false, rerun = false;
+  std::string run;
 };
 
 std::string study_names() {
@@ -52,6 +63,20 @@ void add_reproduce(CLI::App& app) {
   sub->add_flag("--reuse-sample", a->reuse_sample,
                 "reuse a prepared sample (sample.h5 in the report folder) when its recipe matches");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
+  sub->add_option("--seeds", a->seeds,
+                  "samples of the ensemble: K > 1 runs the study once per sample seed 1..K into <out>/seed_<k> "
+                  "and reports each metric's mean, sd and 95 % interval")
+      ->capture_default_str();
+  auto* plan = sub->add_flag("--plan", a->plan,
+                             "write the study's independent runs (id, needs, writes) as JSON lines and run nothing");
+  sub->add_flag("--ids", a->ids, "with --plan: the run ids only, one a line (for GNU parallel, Slurm)")->needs(plan);
+  auto* run = sub->add_option("--run", a->run, "run one run of the plan (its id from --plan) into its folder");
+  auto* assemble = sub->add_flag("--assemble", a->assemble,
+                                 "assemble the runs present into the report (summary.json, report.md, figures); "
+                                 "names the missing ones and exits 1 if any");
+  plan->excludes(run)->excludes(assemble);
+  run->excludes(assemble);
+  sub->add_flag("--rerun", a->rerun, "run again the runs whose outputs are complete (otherwise skipped)");
   sub->callback([a]() {
     if (a->list) {
       for (const auto& s : study::registry()) fmt::print("{:<14} {} (thesis {})\n", s.name, s.title, s.thesis);
@@ -69,7 +94,13 @@ void add_reproduce(CLI::App& app) {
     }
     const std::string reports = a->study == "all" && !a->out.empty() ? a->out
                                                                      : std::string(DEM2D_SOURCE_DIR) + "/reports";
-    bool ok = true;
+    const bool step = a->plan || a->assemble || !a->run.empty();
+    if (step && a->study == "all")
+      throw InputError("reproduce: --plan, --run and --assemble take one study, not all");
+    if (a->size != "smoke" && a->size != "full")
+      throw InputError(fmt::format("reproduce: --size {}; expected smoke or full", a->size));
+    bool ok = true, missing = false;
+    const std::string key = step && a->plan ? "" : study::run_key();
     for (const study::Study* s : todo) {
       study::Options o;
       o.size = a->size;
@@ -77,8 +108,44 @@ void add_reproduce(CLI::App& app) {
       o.out = a->study != "all" && !a->out.empty() ? a->out : reports + "/" + s->name;
       o.reuse_sample = a->reuse_sample;
       o.progress = !a->quiet;
-      const study::Report r = study::run_study(*s, o);
-      ok = ok && r.passed();
+      const std::vector<study::RunSpec> plan = study::plan_runs(*s, a->size, a->seeds, o.out);
+      if (a->plan) {
+        for (const auto& r : plan) fmt::print("{}\n", a->ids ? r.id : study::plan_line(r));
+        if (!a->ids) fmt::print("{}\n", study::assemble_line(plan, o.out));
+        return;
+      }
+      if (!a->assemble) {
+        std::vector<const study::RunSpec*> runs;
+        if (!a->run.empty()) runs.push_back(&study::find_run(plan, a->run));
+        else for (const auto& r : plan) runs.push_back(&r);
+        for (const study::RunSpec* r : runs) {
+          if (!a->rerun && study::run_complete(*r, key)) {
+            study::say(o, fmt::format("{}: complete in {} (same recipe, commit and program); skipped (--rerun runs "
+                                      "it again)", r->id, r->out));
+            ok = ok && study::stamped_pass(*r);
+            continue;
+          }
+          ok = study::execute_run(*s, *r, o, key).passed() && ok;
+        }
+        if (!a->run.empty()) break;
+      }
+      if (a->assemble || plan.size() > 1) {
+        const study::Assembly as = study::assemble(*s, plan, o.out);
+        ok = ok && as.pass;
+        if (!as.missing.empty()) {
+          missing = true;
+          std::string m;
+          for (const auto& id : as.missing) m += (m.empty() ? "" : ", ") + id;
+          fmt::print(stderr, "reproduce {}: assembled {} of {} runs; missing: {}\n", s->name, as.present.size(),
+                     plan.size(), m);
+        } else if (plan.size() > 1) {
+          study::say(o, fmt::format("{}: {} runs assembled into {}", s->name, plan.size(), o.out));
+        }
+      }
+    }
+    if (!a->run.empty()) {
+      if (!ok && a->size == "smoke") std::exit(1);
+      return;
     }
     // The index reads every study's items.tsv under the reports folder; a single study run
     // into another folder leaves the repository's index alone.
@@ -86,8 +153,8 @@ void add_reproduce(CLI::App& app) {
       const int n = study::write_thesis_index(reports, std::string(DEM2D_SOURCE_DIR) + "/data/thesis_items.tsv");
       if (!a->quiet) fmt::print(stderr, "index of the thesis ({} rows): {}/README.md\n", n, reports);
     }
-    // smoke: a failed asserted check is a failed run (CI)
-    if (!ok && a->size == "smoke") std::exit(1);
+    // smoke: a failed asserted check is a failed run (CI); a missing run fails an assembly
+    if ((!ok && a->size == "smoke") || missing) std::exit(1);
   });
 }
 

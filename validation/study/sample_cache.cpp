@@ -9,8 +9,10 @@
 
 namespace dem2d::study {
 
-SampleUse prepared_sample(const sample::Recipe& rc, const std::string& path, const Options& o,
+SampleUse prepared_sample(const sample::Recipe& recipe, const std::string& path, const Options& o,
                           const std::string& label) {
+  sample::Recipe rc = recipe;
+  if (o.seed != 0) rc.seed = o.seed;  // the ensemble's k-th sample; 0 keeps the study's own seed
   SampleUse u;
   if (o.reuse_sample && std::filesystem::exists(path)) {
     sample::Prepared p = sample::load_sample(path);

@@ -1,6 +1,7 @@
 // A study's sample: prepared by isotropic compression (sample/isotropic_compression.hpp) and
 // saved in the report folder, or, with --reuse-sample, read back when the file holds the same
-// recipe (sample::same_recipe compares every field).
+// recipe (sample::same_recipe compares every field). Options::seed, when set, replaces the
+// recipe's seed: an ensemble's runs differ only in it.
 #pragma once
 #include "sample/isotropic_compression.hpp"
 #include "validation/study/study.hpp"

@@ -4,7 +4,8 @@
 // or reuses its samples by recipe (sample_cache.hpp), and writes summary.json, report.md and
 // its rows of the thesis index (report_writer.hpp, thesis_index.hpp) from the Report.
 //
-//   dem2d reproduce --list | STUDY | all   [--size smoke|full] [--jobs N]
+//   dem2d reproduce --list | STUDY | all   [--size smoke|full] [--jobs N] [--seeds K]
+//   dem2d reproduce STUDY --plan | --run ID | --assemble   (run_plan.hpp, ensemble.hpp)
 #pragma once
 #include <functional>
 #include <limits>
@@ -21,6 +22,9 @@ struct Options {
   std::string out;             // the study's report folder
   bool reuse_sample = false;   // reuse a prepared sample in `out` when its recipe matches
   bool progress = true;        // status lines on stderr
+  // Sample seed of every sample the study prepares (sample_cache.hpp): 0 keeps each recipe's
+  // own seed (a plain run); k > 0 is the k-th sample of an ensemble (run_plan.hpp).
+  unsigned long seed = 0;
 };
 
 // One number of the study (summary.json "metrics", the tables of report.md). thesis: NaN
