@@ -288,13 +288,6 @@ std::vector<study::Metric> make_metrics(const StudyResult& R) {
     const auto w = study::read_study_metric(R.options.out, "wall", theirs);
     m.push_back({ours, w ? w->value : nan_v, th, "-", w ? w->source : "the retaining-wall study's report is not there yet"});
   }
-  // The CBCT runs are the biaxial study's (same sample recipe, same spec): their peaks equal
-  // the committed ones when the size matches.
-  for (const auto& s : R.cbct_sum) {
-    const auto b = study::read_study_metric(R.options.out, "biaxial", "q_peak_" + s.name);
-    if (b && b->size == R.options.size)
-      m.push_back({"cbct_vs_biaxial_study_" + s.name, 100 * rel_diff(s.q_peak / 1e3, b->value), nan_v, "%", b->source});
-  }
   m.push_back({"grains", double(R.sample.grains.size()), nan_v, "-", "the biaxial study's sample"});
   return m;
 }
@@ -660,6 +653,20 @@ study::Text words(const StudyResult& R) {
   {
     const double rq = mv("rate_check_q_max_rel_diff"), rp = mv("rate_check_phi_mob_max_diff");
     d += fmt::format("- **Rate.** Half the unloading rate moves q_max by {:+.2f} % and phi_mob by {:+.2f} deg.\n", rq, rp);
+  }
+  // The CBCT runs are the biaxial study's (same sample recipe, same spec): their peaks equal
+  // the biaxial report's when the size matches. Words, not metrics: whether that report is
+  // there depends on what ran before, and an audit compares metrics by name.
+  {
+    std::string same;
+    for (const auto& s : R.cbct_sum) {
+      const auto b = study::read_study_metric(R.options.out, "biaxial", "q_peak_" + s.name);
+      if (b && b->size == R.options.size)
+        same += fmt::format("{}{}: {:+.2g} %", same.empty() ? "" : ", ", s.name, 100 * rel_diff(s.q_peak / 1e3, b->value));
+    }
+    if (!same.empty())
+      d += fmt::format("- **The same CBCTs as the biaxial study.** q_peak against the biaxial report's ({}): {}.\n",
+                       study::read_study_metric(R.options.out, "biaxial", "q_peak_s3_50kPa")->source, same);
   }
   x.discussion = d;
   x.regenerate = fmt::format(
