@@ -218,6 +218,7 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
   f.set_attr(c, "next_snapshot_step", (long long)next_snapshot_step_);
   f.set_attr(c, "next_checkpoint_step", (long long)next_checkpoint_step_);
   f.set_attr(c, "gravity", std::vector<double>{w.gravity.x(), w.gravity.y()});
+  if (!ramp_from_.empty()) f.set_attr(c, "ramp_from", ramp_from_);
   std::vector<double> next, rows;
   for (const auto& p : probes_) {
     next.push_back(double(p.next_step));
@@ -240,6 +241,13 @@ void Simulation::write_checkpoint_group(h5::File& f, const std::string& c) {
   f.write(c + "/wall_index", std::vector<std::int32_t>(w.wwall.begin(), w.wwall.end()));
   f.write(c + "/wall_ds", w.cw.ds);
   f.write(c + "/wall_theta", w.cw.theta);
+  if (!w.bonds.empty()) {  // the bonds (world/bonds.hpp): which, their rest state, the shear spring
+    f.write(c + "/bond_i", std::vector<std::int32_t>(w.bonds.i.begin(), w.bonds.i.end()));
+    f.write(c + "/bond_j", std::vector<std::int32_t>(w.bonds.j.begin(), w.bonds.j.end()));
+    f.write(c + "/bond_rest", w.bonds.rest);
+    f.write(c + "/bond_theta0", w.bonds.theta0);
+    f.write(c + "/bond_ds", w.bonds.ds);
+  }
   // named columns, read back by name (run/checkpoint_columns.hpp)
   write_named_rows(f, c + "/pair_params", contact_param_rows(w.pair_params));
   if (!w.walls.empty()) write_named_rows(f, c + "/walls", wall_rows(w));
@@ -414,6 +422,16 @@ void Simulation::load_checkpoint(h5::File& f) {
   if (w.has_history()) w.cg.ds = f.read_doubles(c + "/pair_ds");
   if (w.has_rolling_history()) w.cg.theta = f.read_doubles(c + "/pair_theta");
   index_pairs(w);
+  if (!w.bonds.empty()) {  // same count as the scene's (verified_checkpoint compares the shapes)
+    const auto bi = f.read_ints(c + "/bond_i"), bj = f.read_ints(c + "/bond_j");
+    for (std::size_t b = 0; b < bi.size(); ++b)
+      if (index_t(bi[b]) != w.bonds.i[b] || index_t(bj[b]) != w.bonds.j[b])
+        throw InputError(fmt::format("'{}': the checkpoint's bond {} joins grains {} and {}, the scene's joins {} and {}",
+                                     f.path(), b, bi[b], bj[b], w.bonds.i[b], w.bonds.j[b]));
+    w.bonds.rest = f.read_doubles(c + "/bond_rest");
+    w.bonds.theta0 = f.read_doubles(c + "/bond_theta0");
+    w.bonds.ds = f.read_doubles(c + "/bond_ds");
+  }
   auto wg = f.read_ints(c + "/wall_grain"), wi = f.read_ints(c + "/wall_index");
   w.wgrain.assign(wg.begin(), wg.end()); w.wwall.assign(wi.begin(), wi.end());
   w.cw.resize(w.wgrain.size(), w.pair_layout());
@@ -435,6 +453,7 @@ void Simulation::load_checkpoint(h5::File& f) {
   }
   auto grav = read_vec_attr("gravity");
   w.gravity = Vec2(grav[0], grav[1]);
+  ramp_from_ = f.has_attr(c, "ramp_from") ? read_vec_attr("ramp_from") : std::vector<double>{};
   // snapshots written after the checkpoint are dropped too
   for (const auto& name : f.children("/snapshots"))
     if (std::stoll(name) >= snapshots_) f.remove("/snapshots/" + name);
@@ -627,6 +646,41 @@ void Simulation::check_state_finite(const std::string& when) const {
                                      p, (*v)[p], when));
 }
 
+// A ramped gravity starts from its value at the stage's start: the scene's gravity, or the
+// group's body acceleration as its first grain has it.
+void Simulation::start_ramps(const StageSpec& st) {
+  ramp_from_.clear();
+  const World& w = world_;
+  for (const auto& ch : st.changes) {
+    if (!ch.ramp) continue;
+    Vec2 v = w.gravity;
+    const std::string pre = "groups.";
+    if (ch.key != "gravity" && !w.body_ax.empty()) {
+      const std::string name = ch.key.substr(pre.size(), ch.key.size() - pre.size() - std::string(".gravity").size());
+      for (std::size_t gi = 0; gi < scene_.groups.size(); ++gi)
+        if (scene_.groups[gi].name == name)
+          for (std::size_t k = 0; k < w.n_grains(); ++k)
+            if (w.g.group[k] == index_t(gi)) { v = Vec2(w.body_ax[k], w.body_ay[k]); break; }
+    }
+    ramp_from_.push_back(v.x());
+    ramp_from_.push_back(v.y());
+  }
+}
+
+// The ramped settings at the coming step: linear in time over the stage's duration.
+void Simulation::apply_ramps(const StageSpec& st) {
+  World& w = world_;
+  const double u = std::min(1.0, double(w.step - stage_start_step_) * w.dt / st.end.duration);
+  std::size_t k = 0;
+  for (const auto& ch : st.changes) {
+    if (!ch.ramp) continue;
+    SettingChange now = ch;
+    for (std::size_t d = 0; d < 2; ++d) now.values[d] = ramp_from_[2 * k + d] + u * (ch.values[d] - ramp_from_[2 * k + d]);
+    apply_change(w, scene_, now);
+    ++k;
+  }
+}
+
 template <class Model>
 void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   using S = Stepper<Model>;
@@ -678,13 +732,16 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
   for (; stage_ < int(scene_.stages.size()); ++stage_) {
     const StageSpec& st = scene_.stages[std::size_t(stage_)];
     if (!stage_started_) {
-      for (const auto& ch : st.changes) apply_change(w, scene_, ch);
+      start_ramps(st);
+      for (const auto& ch : st.changes)
+        if (!ch.ramp) apply_change(w, scene_, ch);
       if (const StageHooks* h = stage_hooks(); h && h->on_start) h->on_start(w);
       stage_start_step_ = w.step;
       stage_started_ = true;
       if (!opt_.quiet) fmt::print(stderr, "stage {} '{}' at t = {:.6g} s\n", stage_ + 1, st.name, w.t);
     }
     while (!stage_done(st)) {
+      if (!ramp_from_.empty()) apply_ramps(st);
       const StepFlags fl = S::step(w, observer, observed(w.step));
       if (fl.overlap_too_large || fl.not_finite) fail_unstable(fl.overlap_too_large, fl.not_finite);
       if (w.step % opt_.guard_every == 0) {
@@ -720,6 +777,11 @@ void Simulation::run_stages(RunSummary& sum, const StepHook& hook) {
                      scene_.stages.size(), sps, eta);
         }
       }
+    }
+    if (!ramp_from_.empty()) {  // a ramp ends at its target
+      for (const auto& ch : st.changes)
+        if (ch.ramp) apply_change(w, scene_, ch);
+      ramp_from_.clear();
     }
     stage_started_ = false;
     ++sum.stages_done;
@@ -832,6 +894,9 @@ void Simulation::check_guards() {
   for (std::size_t k = 0; k < n && !external; ++k)  // a grain driven at a set velocity does work too
     external = ((g.inv_mx[k] == 0 || g.inv_my[k] == 0) && (g.vx[k] != 0 || g.vy[k] != 0)) ||
                (g.inv_i[k] == 0 && g.omega[k] != 0);
+  // a body force changed since the last check (a stage setting, a ramp) did work too
+  external = external || w.body_force_version != guard_body_version_;
+  guard_body_version_ = w.body_force_version;
   if (external) {
     guard_energy_set_ = false;  // a new reference once the work stops
   } else {

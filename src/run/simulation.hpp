@@ -113,6 +113,7 @@ class Simulation {
   double guard_energy_ = 0.0;    // the lowest guard_energy() seen since the check is on
   bool guard_energy_set_ = false;
   int guard_rises_ = 0;
+  std::uint64_t guard_body_version_ = 0;  // World::body_force_version at the last check
   double energy0_ = 0.0;
   bool energy0_set_ = false;
   int stage_ = 0;
@@ -122,6 +123,11 @@ class Simulation {
   long long next_snapshot_step_ = 0;
   long long next_checkpoint_step_ = -1;
   std::vector<double> row_;
+  // The current stage's ramped settings (SettingChange::ramp): their values at its start, two
+  // per ramped change in the stage's order (kept in the checkpoint).
+  std::vector<double> ramp_from_;
+  void start_ramps(const StageSpec& st);
+  void apply_ramps(const StageSpec& st);
   std::vector<StageHooks> hooks_;
   const StageHooks* stage_hooks() const {
     return std::size_t(stage_) < hooks_.size() ? &hooks_[std::size_t(stage_)] : nullptr;

@@ -1,6 +1,7 @@
 // A scene as read from its TOML file (docs/scenes.md documents every key). SI units.
 // This is plain data: scene_toml.cpp fills it, world/ builds the simulation from it.
 #pragma once
+#include "contact/bond_params.hpp"
 #include "contact/contact_params.hpp"
 #include "contact/law_kinds.hpp"
 #include "core/types.hpp"
@@ -79,11 +80,39 @@ struct WallSpec {
   ServoSpec servo;                      // servo
 };
 
+// A chain of bonded grains made by the builder (the flexible loading chain, thesis 5.5.2):
+// n grains of radius r, centres `spacing` apart from `start` along `direction`, each bonded to
+// the next. With on_top the chain lies straight and horizontal just above the grains listed
+// before it (their highest top + r + lift), from x = x0.
+struct ChainSpec {
+  std::string group;
+  int n = 0;
+  double r = 0.0;
+  double spacing = 0.0;             // 0: 2 r (touching)
+  Vec2 start = Vec2::Zero();
+  Vec2 direction = Vec2(1.0, 0.0);  // unit
+  bool on_top = false;
+  double x0 = 0.0, lift = 0.0;      // on_top only
+};
+
+// Bonds between grains (world/bonds.hpp): their law's parameters, pairs of grain indices
+// (into the grains in build order: the inline list, the sample file's, then the chains'), and
+// chains. Empty: no bond stage.
+struct BondsSpec {
+  BondParams params;
+  std::vector<std::pair<index_t, index_t>> list;
+  std::vector<ChainSpec> chains;
+  bool present() const { return !list.empty() || !chains.empty(); }
+};
+
 // A change applied when a stage starts. `key` uses the scene-file path, for example
 // "materials.sand.mu_s", "walls.plate.omega", "walls.left.servo.target_stress", "gravity".
 struct SettingChange {
   std::string key;
   std::vector<double> values;  // one number, or two for a vector
+  // Gravity only: the value moves linearly from what it is at the stage's start to `values`
+  // over the stage's duration (the chain's g_c raised gradually, thesis 5.5.2).
+  bool ramp = false;
 };
 
 enum class Compare { above, below };
@@ -141,6 +170,7 @@ struct Scene {
   std::vector<GroupSpec> groups;
   GrainSource grains;
   std::vector<WallSpec> walls;
+  BondsSpec bonds;
   TimeStepSpec time_step;
   std::vector<StageSpec> stages;
   std::vector<ProbeSpec> probes;

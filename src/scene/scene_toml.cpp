@@ -369,7 +369,11 @@ struct Reader {
 
   // Whether the number of grains is known here (inline grains only, no snapshot file).
   bool grain_count_known() const { return s.grains.snapshot_file.empty(); }
-  index_t grain_count() const { return static_cast<index_t>(s.grains.inline_grains.size()); }
+  index_t grain_count() const {
+    std::size_t n = s.grains.inline_grains.size();
+    for (const auto& ch : s.bonds.chains) n += std::size_t(ch.n);
+    return static_cast<index_t>(n);
+  }
 
   void check_grain_index(const Tbl& t, const std::string& k, long long i,
                          const toml::node* at = nullptr) const {
@@ -387,7 +391,7 @@ struct Reader {
   void read_top() {
     Tbl t{c, root, ""};
     t.check_keys({"title", "gravity", "duration", "max_overlap_fraction", "model", "neighbour",
-                  "time_step", "materials", "interactions", "groups", "grains", "walls", "stages",
+                  "time_step", "materials", "interactions", "groups", "grains", "bonds", "walls", "stages",
                   "probes", "output"});
     if (auto v = t.str("title")) s.title = *v;
     if (auto g = t.vec2("gravity", "[gx, gy] in m/s^2")) s.gravity = *g;
@@ -575,6 +579,81 @@ struct Reader {
     }
     if (s.grains.inline_grains.empty() && s.grains.snapshot_file.empty())
       fail(c, gt, "no grains: [grains] needs a non-empty list = [...] or file = \"sample.h5\"");
+  }
+
+
+  // [bonds]: the bond law's parameters, listed pairs, chains (docs/scenes.md, bonds).
+  void read_bonds() {
+    const toml::table* bt = Tbl{c, root, ""}.table("bonds");
+    if (!bt) return;
+    Tbl t{c, *bt, "bonds"};
+    t.check_keys({"kn", "ks", "nu_n", "nu_s", "kr", "list", "chains"});
+    BondParams& p = s.bonds.params;
+    p = BondParams{0, 0, 0, 0, 0};
+    if (auto v = t.num("kn")) { t.require("kn", *v > 0, "a positive normal bond stiffness K_Cn in N/m per m"); p.kn = *v; }
+    else t.missing("kn", "the bond's normal stiffness K_Cn in N/m per m");
+    struct Opt { const char* key; double* to; const char* what; };
+    for (const Opt& o : {Opt{"ks", &p.ks, "a shear bond stiffness K_Cs >= 0 in N/m per m"},
+                         Opt{"nu_n", &p.nu_n, "a normal bond damping >= 0 in kg/s per m"},
+                         Opt{"nu_s", &p.nu_s, "a shear bond damping >= 0 in kg/s per m"},
+                         Opt{"kr", &p.kr, "a bending bond stiffness K_Cr >= 0 in N m/rad per m"}})
+      if (auto v = t.num(o.key)) { t.require(o.key, *v >= 0, o.what); *o.to = *v; }
+    if (const toml::array* ca = t.array("chains")) {
+      for (std::size_t i = 0; i < ca->size(); ++i) {
+        const toml::table& et = element_table(c, *ca, i, "bonds.chains");
+        Tbl ct{c, et, "bonds.chains[" + std::to_string(i) + "]"};
+        ct.check_keys({"group", "n", "r", "spacing", "start", "direction", "on_top", "x0", "lift"});
+        ChainSpec ch;
+        if (auto g = ct.str("group")) ch.group = group_ref(ct, "group", *g);
+        else ch.group = default_group(ct);
+        if (auto n = ct.integer("n")) { ct.require("n", *n >= 2, "a number of grains >= 2"); ch.n = int(*n); }
+        else ct.missing("n", "the number of grains of the chain");
+        if (auto r = ct.num("r")) { ct.require("r", *r > 0, "a positive radius in metres"); ch.r = *r; }
+        else ct.missing("r", "the radius of the chain's grains in metres");
+        ch.spacing = 2.0 * ch.r;
+        if (auto d = ct.num("spacing"))
+          { ct.require("spacing", *d >= 2.0 * ch.r, "a centre distance >= 2 r = " + fmt_double(2.0 * ch.r) + " m"); ch.spacing = *d; }
+        if (auto b = ct.boolean("on_top")) ch.on_top = *b;
+        if (ch.on_top) {
+          for (const char* k : {"start", "direction"})
+            if (ct.has(k)) ct.bad(k, "no such key with on_top = true (the chain lies horizontal from x0 along +x)");
+          if (auto x = ct.num("x0")) ch.x0 = *x;
+          else ct.missing("x0", "the x of the first grain's centre, with on_top = true");
+          if (auto l = ct.num("lift")) { ct.require("lift", *l >= 0, "a gap >= 0 in metres above the grains' top"); ch.lift = *l; }
+        } else {
+          for (const char* k : {"x0", "lift"})
+            if (ct.has(k)) ct.bad(k, "no such key without on_top = true (give start = [x, y] instead)");
+          if (auto st = ct.vec2("start", "[x, y] in metres")) ch.start = *st;
+          else ct.missing("start", "the first grain's centre [x, y] in metres, or on_top = true with x0");
+          if (auto d = ct.vec2("direction", "[dx, dy]")) {
+            ct.require("direction", d->norm() > 0, "a non-zero direction [dx, dy]");
+            ch.direction = d->normalized();
+          }
+        }
+        s.bonds.chains.push_back(ch);
+      }
+    }
+    if (const toml::array* la = t.array("list")) {
+      for (std::size_t i = 0; i < la->size(); ++i) {
+        const toml::node& e = (*la)[i];
+        const std::string ep = "bonds.list[" + std::to_string(i) + "]";
+        const toml::array* pr = e.as_array();
+        if (!pr || pr->size() != 2 || !(*pr)[0].is_integer() || !(*pr)[1].is_integer())
+          fail(c, &e, "'" + ep + "' = " + show(e) + ": expected two grain indices [i, j]");
+        const long long a = *(*pr)[0].value<long long>(), b = *(*pr)[1].value<long long>();
+        for (long long g : {a, b})
+          if (g < 0 || (grain_count_known() && g >= grain_count()))
+            fail(c, &e, "'" + ep + "' = " + show(e) + ": expected grain indices from 0 to " +
+                            (grain_count_known() ? std::to_string(grain_count() - 1) : std::string("the last grain")) +
+                            " (the inline grains, then the sample file's, then the chains')");
+        if (a == b) fail(c, &e, "'" + ep + "' = " + show(e) + ": expected two different grains");
+        const auto key = std::make_pair(index_t(std::min(a, b)), index_t(std::max(a, b)));
+        for (const auto& o : s.bonds.list)
+          if (o == key) fail(c, &e, "'" + ep + "' = " + show(e) + ": the pair is bonded twice");
+        s.bonds.list.push_back(key);
+      }
+    }
+    if (!s.bonds.present()) fail(c, bt, "'bonds' bonds nothing: give list = [[i, j], ...] and/or [[bonds.chains]]");
   }
 
   void read_servo(const Tbl& wt, WallSpec& w) {
@@ -844,7 +923,7 @@ struct Reader {
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::table& et = element_table(c, *a, i, "stages");
       Tbl t{c, et, element_path("stages", et, i, true)};
-      t.check_keys({"name", "duration", "until", "set"});
+      t.check_keys({"name", "duration", "until", "set", "ramp"});
       StageSpec st;
       if (auto n = t.str("name")) st.name = *n;
       else st.name = "stage" + std::to_string(i + 1);
@@ -913,6 +992,23 @@ struct Reader {
           if (!range.empty()) bad_key("value " + show(*node) + ": expected " + range);
           st.changes.push_back(ch);
         }
+        if (const toml::array* ra = t.array("ramp")) {
+          for (std::size_t k = 0; k < ra->size(); ++k) {
+            const auto word = (*ra)[k].value<std::string>();
+            const std::string what = "'" + t.path + ".ramp[" + std::to_string(k) + "]' = " + show((*ra)[k]);
+            if (!word) fail(c, &(*ra)[k], what + ": expected the name of a gravity key of this stage's set");
+            SettingChange* hit = nullptr;
+            for (auto& ch : st.changes) if (ch.key == *word) hit = &ch;
+            std::vector<std::string> own;
+            for (const auto& ch : st.changes) own.push_back(ch.key);
+            if (!hit) fail(c, &(*ra)[k], what + ": expected a key of this stage's set (" + join(own) + ")" + hint(*word, own));
+            const bool grav = *word == "gravity" || (word->size() > 8 && word->compare(word->size() - 8, 8, ".gravity") == 0);
+            if (!grav) fail(c, &(*ra)[k], what + ": only gravity keys ramp (gravity, groups.<name>.gravity)");
+            if (!(st.end.duration > 0))
+              fail(c, &(*ra)[k], what + ": a ramp needs the stage's duration = <seconds> > 0 (it ramps over it)");
+            hit->ramp = true;
+          }
+        }
         // Combinations after this stage's changes.
         for (const auto& m : mats)
           check_contact(c, set, "after the set of stage '" + st.name + "', materials." + m.name, m.contact);
@@ -924,6 +1020,7 @@ struct Reader {
                              "or set walls." + w.name + ".servo.direction");
         }
       }
+      if (t.has("ramp") && !t.table("set")) t.bad("ramp", "no ramp without a set = { ... } of this stage (it ramps keys of it)");
       s.stages.push_back(st);
     }
   }
@@ -1281,6 +1378,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
   r.read_interactions();
   r.read_groups();
   r.read_grains();
+  r.read_bonds();
   r.read_walls();
   r.read_neighbour();
   r.read_time_step();

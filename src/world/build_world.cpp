@@ -118,7 +118,35 @@ World build_world(const Scene& s, BuildReport* report) {
   if (!s.grains.snapshot_file.empty())
     read_grains_snapshot(s.grains.snapshot_file, s.grains.snapshot_index, specs,
                          s.grains.snapshot_group.empty() ? s.groups[0].name : s.grains.snapshot_group);
+  // chains of bonded grains (the flexible loading chain, thesis 5.5.2): after every other grain
+  std::vector<std::pair<index_t, index_t>> bond_pairs = s.bonds.list;
+  for (std::size_t c = 0; c < s.bonds.chains.size(); ++c) {
+    const ChainSpec& ch = s.bonds.chains[c];
+    Vec2 start = ch.start, dir = ch.direction;
+    if (ch.on_top) {
+      if (specs.empty())
+        throw InputError(fmt::format("{}: bonds.chains[{}]: on_top = true needs grains before the chain to lie on",
+                                     s.source_file, c));
+      double top = -std::numeric_limits<double>::infinity();
+      for (const auto& sp : specs) top = std::max(top, sp.y + sp.r);
+      start = Vec2(ch.x0, top + ch.r + ch.lift);
+      dir = Vec2(1.0, 0.0);
+    }
+    for (int k = 0; k < ch.n; ++k) {
+      GrainSpec g;
+      g.x = start.x() + k * ch.spacing * dir.x();
+      g.y = start.y() + k * ch.spacing * dir.y();
+      g.r = ch.r;
+      g.group = ch.group;
+      specs.push_back(g);
+      if (k > 0) bond_pairs.emplace_back(index_t(specs.size() - 2), index_t(specs.size() - 1));
+    }
+  }
   const std::size_t n = specs.size();
+  for (const auto& [a, b] : bond_pairs)
+    if (std::size_t(std::max(a, b)) >= n)
+      throw InputError(fmt::format("{}: bonds.list: pair [{}, {}] names a grain beyond the {} the scene has",
+                                   s.source_file, a, b, n));
   w.g.resize(n);
   w.material.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -144,6 +172,10 @@ World build_world(const Scene& s, BuildReport* report) {
     if (gr.lock_rotation) { w.g.inv_i[k] = 0; if (!gr.omega) w.g.omega[k] = 0; }
   }
   apply_group_body_force(w, s);
+  if (!bond_pairs.empty()) {
+    w.bonds.params = s.bonds.params;
+    w.bonds.make(bond_pairs, w.g);  // rest length and rotation as built
+  }
   for (auto* v : {&w.ax, &w.ay, &w.alpha}) v->assign(n, 0.0);
   w.hot.resize(n);
 
@@ -225,6 +257,7 @@ void apply_change(World& w, const Scene& s, const SettingChange& c) {
     tmp.groups = s.groups;
     tmp.gravity = w.gravity;
     apply_group_body_force(w, tmp);
+    ++w.body_force_version;
     return;
   }
   if (parts.size() == 3 && parts[0] == "groups" && parts[2] == "gravity") {
@@ -234,6 +267,7 @@ void apply_change(World& w, const Scene& s, const SettingChange& c) {
     if (w.body_ax.empty()) { w.body_ax.assign(w.n_grains(), w.gravity.x()); w.body_ay.assign(w.n_grains(), w.gravity.y()); }
     for (std::size_t k = 0; k < w.n_grains(); ++k)
       if (w.g.group[k] == gi) { w.body_ax[k] = num(0); w.body_ay[k] = num(1); }
+    ++w.body_force_version;
     return;
   }
   if (parts.size() == 3 && parts[0] == "materials") {

@@ -1,5 +1,6 @@
 #include "world/neighbour_update.hpp"
 #include "neighbour/all_pairs.hpp"
+#include "world/bond_stage.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -63,6 +64,7 @@ void rebuild_pairs(World& w) {
   if (w.method == NeighbourKind::all_pairs) find_pairs_all(w.g, w.skin, w.pairs);
   else if (w.method == NeighbourKind::cell_grid) w.grid.find_pairs(w.g, w.skin, w.pairs);
   // listed: the scene's pairs stay as they are
+  drop_bonded_pairs(w.bonds, w.pairs);  // a bond replaces the contact law (world/bonds.hpp)
   w.cg.resize(w.pairs.size(), layout);
   w.pairs_evaluated = false;
   if (hist) {

@@ -8,6 +8,9 @@
 //                  with the lone pair's bits (core/simd.hpp)
 //   4 gather       each grain sums its pairs in ascending pair order (deterministic), reading
 //                  one PairForce record per pair: force, torque of Ft and rolling torque
+//   4b bonds       only in a world with bonds: each bond's law added to its two grains in
+//                  ascending bond order (world/bond_stage.hpp); a world without bonds never
+//                  enters it (one test per step, none per contact)
 //   5 kick         v_{k+1/2} = v_{k-1/2} + a_k dt (eq. 2.19)
 //   6 drift        x_{k+1} = x_k + v_{k+1/2} dt (eq. 2.18)
 //   7 walls        prescribed and servo motions to t_{k+1}
@@ -18,6 +21,7 @@
 #include "contact/contact_geometry.hpp"
 #include "contact/contact_model.hpp"
 #include "walls/wall_motion.hpp"
+#include "world/bond_stage.hpp"
 #include "world/neighbour_update.hpp"
 #include "world/world.hpp"
 #include <cmath>
@@ -425,6 +429,7 @@ struct Stepper {
     w.team.plan(w.n_grains());
     contact_stage(w, f);
     gather(w);
+    if (!w.bonds.empty()) f.not_finite |= add_bond_forces(w);
     w.team.learn();
     return f;
   }
@@ -437,9 +442,12 @@ struct Stepper {
     StepFlags f;
     w.team.plan(w.n_grains());
     contact_stage(w, f);
-    if (observed) {
+    // with bonds the gather runs whole first: the bond stage adds to the grains' sums
+    const bool bonded = !w.bonds.empty();
+    if (observed || bonded) {
       gather(w);
-      observe(w);
+      if (bonded) f.not_finite |= add_bond_forces(w);
+      if (observed) observe(w);
       finish_step<false>(w, f.not_finite);
     } else {
       finish_step<true>(w, f.not_finite);

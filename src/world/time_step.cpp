@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace dem2d {
 
@@ -107,6 +108,25 @@ TimeStepInfo choose_time_step(const World& w, const TimeStepSpec& spec) {
       accumulated_spring(3.0 * wl.params.tangential.ks / m_min + rolling_w2(wl.params),
                          3.0 * wl.params.tangential.nu_s / m_min, tangential_wall);
     rolling(wl.params);
+  }
+  // Bonds (world/bonds.hpp): a grain with d bonds feels at most d of them, so by Gershgorin's
+  // bound the stiffest mode of a chain of equal grains has w^2 <= d 2 K_Cn / m (a pair: 2 K/m,
+  // exact; an alternating chain, d = 2: 4 K/m, exact), i.e. the normal oscillator on
+  // m* = m / (2 d); the shear spring with free rotation 6 K_Cs / m per bond (as the tangential
+  // contact) plus the bending spring on the relative rotation 2 K_Cr / I, summed (the bound of
+  // a sum of symmetric matrices), times d.
+  if (!w.bonds.empty()) {
+    std::vector<int> degree(w.n_grains(), 0);
+    for (std::size_t b = 0; b < w.bonds.size(); ++b) { ++degree[w.bonds.i[b]]; ++degree[w.bonds.j[b]]; }
+    double mb = std::numeric_limits<double>::infinity(), ib = mb;
+    int dmax = 0;
+    for (std::size_t k = 0; k < w.n_grains(); ++k)
+      if (degree[k] > 0) { mb = std::min(mb, w.g.mass[k]); ib = std::min(ib, w.g.inertia[k]); dmax = std::max(dmax, degree[k]); }
+    const BondParams& p = w.bonds.params;
+    kn_max = std::max(kn_max, p.kn);
+    position_spring(p.kn, p.nu_n, mb / (2.0 * dmax), "bond normal spring");
+    const double w2 = dmax * (6.0 * p.ks / mb + 2.0 * p.kr / ib);
+    accumulated_spring(w2, dmax * 6.0 * p.nu_s / mb, "bond shear + bending spring");
   }
   if (spec.dt > 0) info.dt = spec.dt;
   else info.dt = spec.eps * std::sqrt(m_min / kn_max);  // thesis eq. 2.27

@@ -1,4 +1,5 @@
 #include "world/world.hpp"
+#include "world/bond_stage.hpp"
 #include "contact/contact_geometry.hpp"
 
 namespace dem2d {
@@ -99,6 +100,7 @@ double World::elastic_energy() const {
     e += 0.5 * prm.normal.kn * cw.delta[p] * cw.delta[p];
     if (!cw.ds.empty()) e += 0.5 * prm.tangential.ks * cw.ds[p] * cw.ds[p];
   }
+  if (!bonds.empty()) e += bond_elastic_energy(*this);
   return e;
 }
 

@@ -13,6 +13,7 @@
 #include "neighbour/pair_list.hpp"
 #include "scene/scene.hpp"  // NeighbourKind
 #include "walls/wall.hpp"
+#include "world/bonds.hpp"
 #include <cstdint>
 #include <vector>
 
@@ -125,6 +126,10 @@ struct World {
   std::vector<double> ax, ay, alpha;      // accelerations of the last step (thesis eq. 2.20)
   std::vector<HotGrain> hot;              // packed copy for the pair loop, rewritten each step
   std::vector<Wall> walls;
+  Bonds bonds;                            // bonded pairs (world/bonds.hpp); empty: no bond stage
+  // Raised by whatever changes body_ax / body_ay during a run (a stage setting, a ramp): the
+  // body forces then do work the potential energy does not account for (the energy guard).
+  std::uint64_t body_force_version = 0;
 
   // neighbours
   NeighbourKind method = NeighbourKind::all_pairs;

@@ -20,8 +20,8 @@ std::vector<std::string> case_names() {
 BOOST_AUTO_TEST_SUITE(verification)
 
 BOOST_AUTO_TEST_CASE(every_case_is_present) {
-  // the nine cases of verification/all_cases.cpp: a case lost from the link fails here
-  BOOST_TEST(all_cases().size() == 9u);
+  // the twelve cases of verification/all_cases.cpp: a case lost from the link fails here
+  BOOST_TEST(all_cases().size() == 12u);
 }
 
 BOOST_DATA_TEST_CASE(case_at_default_step, bdata::make(case_names()), name) {
