@@ -116,12 +116,12 @@ void plot_grains(const Grains& g, const std::vector<WallLine>& walls, const std:
   if (by_rot) {
     // Symmetric colour range, white at zero: clockwise and anticlockwise rotations are
     // told apart and the band of large |rotation| shows (thesis Fig. 3.18).
-    const double m = rmax > 0 ? rmax : 1.0;
+    const double m = opt.colour_max > 0 ? opt.colour_max : rmax > 0 ? rmax : 1.0;
     set += fmt::format(
         "set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', 1 "
-        "'#b2182b')\nset cbrange [{:.9g}:{:.9g}]\nset cblabel 'accumulated rotation [rad]'\n"
+        "'#b2182b')\nset cbrange [{:.9g}:{:.9g}]\nset cblabel {}\n"
         "set style fill solid 1.0 border lc rgb '#606060'\n",
-        -m, m);
+        -m, m, quote(opt.colour_label));
     plot = "plot datafile index 0 using 1:2:3:4 with circles lc palette lw 0.5";
   } else {
     set += "set style fill solid 1.0 border lc rgb '#404040'\nunset colorbox\n";

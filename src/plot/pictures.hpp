@@ -21,6 +21,10 @@ struct WallLine {
 struct PictureOptions {
   std::string title;
   std::string colour_by = "rotation";  // "rotation" | "none"
+  // With "rotation": the colour bar's label, and its range [-colour_max, colour_max]
+  // (0: the largest |rot_accum|); a study may colour by another field through rot_accum.
+  std::string colour_label = "accumulated rotation [rad]";
+  double colour_max = 0.0;
 };
 
 // Grains as circles (gnuplot `with circles`, x:y:r) with equal axes, coloured by the

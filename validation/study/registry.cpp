@@ -5,11 +5,13 @@
 #include "validation/oedometer/oedometer_study.hpp"
 #include "validation/study/study.hpp"
 #include "validation/three_grains/three_grains_study.hpp"
+#include "validation/wall/wall_study.hpp"
 
 namespace dem2d::study {
 
 const std::vector<Study>& registry() {
-  static const std::vector<Study> all = {laws::study(), three_grains::study(), biaxial::study(), oedometer::study()};
+  static const std::vector<Study> all = {laws::study(), three_grains::study(), biaxial::study(), oedometer::study(),
+                                              wall::study()};
   return all;
 }
 
