@@ -529,7 +529,7 @@ BOOST_AUTO_TEST_CASE(toml_syntax_error_names_the_line) {
   BOOST_TEST(contains(msg, "bad.toml: TOML syntax error at line 3"), msg);
 }
 
-// docs/scenes.md must not drift from the reader: its two ```toml examples parse.
+// docs/scenes.md must not drift from the reader: its three ```toml examples parse.
 BOOST_AUTO_TEST_CASE(documented_examples_parse) {
   std::ifstream in(std::string(DEM2D_SOURCE_DIR) + "/docs/scenes.md");
   BOOST_REQUIRE(in.good());
@@ -542,13 +542,17 @@ BOOST_AUTO_TEST_CASE(documented_examples_parse) {
     blocks.push_back(doc.substr(begin, end - begin));
     at = end + 3;
   }
-  BOOST_REQUIRE(blocks.size() == 2u);
-  const Scene full = parse_scene(blocks[0], "scenes.md example");
+  BOOST_REQUIRE(blocks.size() == 3u);
+  const Scene chain = parse_scene(blocks[0], "scenes.md bonds example");
+  BOOST_REQUIRE(chain.bonds.chains.size() == 1u);
+  BOOST_TEST(chain.bonds.chains[0].n == 120);
+  BOOST_TEST(chain.stages[0].changes[0].ramp);
+  const Scene full = parse_scene(blocks[1], "scenes.md example");
   BOOST_TEST(full.walls.size() == 4u);
   BOOST_TEST(full.stages.size() == 2u);
   BOOST_TEST(full.grains.snapshot_group == "sand");
   BOOST_TEST(full.interactions[0].contact.normal.kn == 1.8e7);  // mean of 1.2e7 and 2.4e7
-  const Scene minimal_doc = parse_scene(blocks[1], "scenes.md minimal");
+  const Scene minimal_doc = parse_scene(blocks[2], "scenes.md minimal");
   BOOST_TEST(minimal_doc.stages[0].end.duration == 1.0);
 }
 
