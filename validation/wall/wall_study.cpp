@@ -1,5 +1,6 @@
 #include "validation/wall/wall_study.hpp"
 
+#include "plot/gnuplot.hpp"
 #include "plot/pictures.hpp"
 #include "validation/study/job_pool.hpp"
 #include "validation/study/progress.hpp"
@@ -178,11 +179,16 @@ void draw(const std::string& out, const sample::Prepared& smp, const Runs& R) {
   auto f = [&](const std::string& name) { return (fs::path(out) / name).string(); };
   const World& w = R.load.rest.world;
   const auto walls = wall_lines(w);
+  // the grain pictures' vector twins as PDF: an SVG of a few thousand circles weighs tens of MB
+  // (plot/gnuplot.hpp); the line plots keep SVG
+  const plot::VectorFormat saved = plot::vector_format();
+  plot::set_vector_format(plot::VectorFormat::pdf);
   const double H = R.load.height;
   plot::PictureOptions none;
   none.colour_by = "none";
   none.title = fmt::format("backfill and chain at rest, q_u = {:.1f} kPa", R.load.rest.q_u / 1e3);
   plot::plot_grains(w.g, walls, f("fig_5_9_setup.png"), none);
+  plot::set_vector_format(saved);
   {
     std::vector<double> q, sh, sf, k;
     for (const auto& r : R.load.rows) { q.push_back(r.q_u / 1e3); sh.push_back(r.sigma_h / 1e3); sf.push_back(r.sigma_far / 1e3); k.push_back(r.k); }
@@ -202,12 +208,15 @@ void draw(const std::string& out, const sample::Prepared& smp, const Runs& R) {
     }
     plot::PictureOptions o = none;
     o.title = "the five layers of equal thickness";
+    plot::set_vector_format(plot::VectorFormat::pdf);
     plot::plot_grains(w.g, lines, f("fig_5_12_layers.png"), o);
+    plot::set_vector_format(saved);
     plot::plot_lines({layer_line("at rest", l),
                       plot::make_line("mean", {R.load.rest.sigma_h / 1e3, R.load.rest.sigma_h / 1e3}, {0, H * 1e3})},
                      "lateral pressure [kPa]", "height above the wall base [mm]", f("fig_5_13_layers_rest.png"), false,
                      false, fmt::format("at rest, q_u = {:.1f} kPa", R.load.rest.q_u / 1e3));
   }
+  plot::set_vector_format(plot::VectorFormat::pdf);
   {
     plot::PictureOptions o;
     o.title = "force chains, isotropic state (5 kPa, before the chain)";
@@ -239,6 +248,7 @@ void draw(const std::string& out, const sample::Prepared& smp, const Runs& R) {
   };
   move_pictures(R.active, "a", "active");
   move_pictures(R.passive, "b", "passive");
+  plot::set_vector_format(saved);
   auto series = [](const MoveResult& m, auto get) {
     std::vector<double> x, y;
     for (const auto& r : m.rows) { x.push_back(r.s_over_h); y.push_back(get(r)); }
