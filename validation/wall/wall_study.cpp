@@ -379,7 +379,8 @@ study::Report run(const Options& opt) {
     m.push_back({fmt::format("layer_{}_rest", k + 1), lp[std::size_t(k)] / 1e3, no_value, "kPa", "layer 1 at the bottom"});
   m.push_back({"strongest_vertical_share_rest", vert_rest, no_value, "-", "strongest tenth of the contacts, normal nearer vertical"});
   m.push_back({"strongest_vertical_share_isotropic", vert_iso, no_value, "-", "the same at 5 kPa isotropic"});
-  m.push_back({"chain_load_on_floor", chain_on_floor / 1e3, chain_expected / 1e3, "kPa", "floor force minus backfill weight, over L"});
+  m.push_back({"chain_load_on_floor", chain_on_floor / 1e3, no_value, "kPa",
+               fmt::format("floor force minus backfill weight, over L; the chain's weight over L is {:.3f}", chain_expected / 1e3)});
   m.push_back({"passive_peak_sigma_h", P.peak / 1e3, thesis::passive_peak / 1e3, "kPa", "Fig. 5.16"});
   m.push_back({"passive_peak_s_over_h", P.peak_s, 0.035, "-", "Fig. 5.18: between 0.03 and 0.04"});
   m.push_back({"passive_residual_sigma_h", P.residual / 1e3, thesis::passive_residual / 1e3, "kPa", "mean over the last fifth"});
@@ -559,16 +560,38 @@ study::Report run(const Options& opt) {
       R.has_passive_half ? fmt::format("; passive K_p peak by {:+.4f}, residual by {:+.4f}", (Ph.peak - P.peak) / q,
                                        (Ph.residual - P.residual) / q)
                          : std::string());
+  // the words follow the numbers: each statement is chosen by the comparison it makes
+  const double ka_lo = rankine_ka(phi.peak), ka_hi = rankine_ka(phi.crit), ka = A.end / q, kp = P.peak / q;
+  const bool ka_between = ka >= ka_lo && ka <= ka_hi;
+  const bool e_turns = P.e_min_s < 0.9 * passive_s_max;
   x.discussion = fmt::format(
       "The checks say which of the thesis's statements hold (asserted: the chain's load reaches the floor, the passive "
       "pressure rises and the active falls from the at-rest value, K_p > K0 > K_a, the strongest chains vertical at rest; "
-      "the others reported). K0 at rest {} the thesis's 0.5 and the oedometer study's plateau (0.41 at full size) "
-      "comes from the same grains: our sample is stronger than the thesis's (phi_peak {:.1f} against 30 deg), and Jaky's "
-      "1 - sin phi gives {:.3f}. Rankine with our own angles gives K_p = {:.2f} and K_a = {:.2f}-{:.2f}, against the "
-      "measured {:.2f} and {:.2f}.{}",
-      std::abs(a.k0 - 0.5) <= 0.05 ? "is close to" : "differs from", phi.peak, 1 - std::sin(phi.peak * pi / 180),
-      rankine_kp(phi.peak), rankine_ka(phi.peak), rankine_ka(phi.crit), P.peak / q, A.end / q,
-      full ? "" : " At smoke size the cell holds a few hundred grains and is 18 mm high: the wall's force comes from a few dozen contacts, the layer profile from a handful per layer, and the numbers are indicative only.");
+      "the others reported).\n\n"
+      "- At rest K0 = {:.3f} {} the thesis's 0.5; the oedometer study's normally consolidated plateau is 0.41 with the "
+      "same grains, and Jaky's 1 - sin phi with our phi_peak = {:.1f} deg gives {:.3f}: our backfill is stronger than the "
+      "thesis's (phi_peak {:.1f} against 30 deg in the biaxial study), so its at-rest, active and passive coefficients "
+      "are set beside Rankine with our own angles rather than the thesis's.\n"
+      "- Passive: K_p = {:.2f} at the peak, at S/H = {:.4f}; Rankine with our phi_peak gives {:.2f} (the thesis: 3 with "
+      "its 30 deg, and its measured 3). The pressure after the peak {}: {:.1f} kPa over the last fifth against the "
+      "thesis's 75 kPa after its 90 kPa peak.\n"
+      "- Passive void ratio: {}.\n"
+      "- Active: K_a = {:.3f}, {} Rankine's {:.3f} (phi_peak) and {:.3f} (phi_c); the thesis's 0.4 lies between its "
+      "0.33 and 0.49 the same way{}. It is reached at S_a/H = {:.4f} (thesis 0.003-0.004, Terzaghi's H/1000 order).\n"
+      "- The moved soil (grains moved by more than half the wall's displacement) reaches {:.2f} L in the passive test "
+      "and {:.2f} L in the active one; the far wall is at 1 L.{}",
+      a.k0, std::abs(a.k0 - 0.5) <= 0.05 ? "is close to" : "is below", phi.peak, 1 - std::sin(phi.peak * pi / 180),
+      phi.peak, kp, P.peak_s, rankine_kp(phi.peak),
+      P.residual < 0.97 * P.peak ? "softens" : "hardly softens within the test",
+      P.residual / 1e3,
+      e_turns ? fmt::format("it falls to {:.4f} at S/H = {:.4f} and rises again to {:.4f}, contraction then dilation as "
+                            "the thesis's minimum near 0.017", P.e_min, P.e_min_s, P.e_end)
+              : fmt::format("it falls from {:.4f} to {:.4f} over the whole test (S/H up to {:.3f}), without the "
+                            "thesis's turn to dilation near 0.017", P.e_start, P.e_end, passive_s_max),
+      ka, ka_between ? "between" : "outside", ka_lo, ka_hi, ka_between ? "" : ", where ours is not",
+      A.reach_s, R.passive.reach / L, R.active.reach / L,
+      full ? "" : " At smoke size the cell holds a few hundred grains and is 18 mm high: the wall's force comes from a few "
+                  "dozen contacts, the layer profile from a handful per layer, and the numbers are indicative only.");
   x.regenerate = fmt::format("`dem2d reproduce wall --size {} --jobs 2` (sample.h5, the prepared sample, is not "
                              "committed; `--reuse-sample` reads it back when its recipe matches).", opt.size);
   study::say(opt, fmt::format("wall: K0 {:.3f}, Kp peak {:.3f} at S/H {:.4f}, Ka {:.3f}", a.k0, P.peak / q, P.peak_s, A.end / q));
