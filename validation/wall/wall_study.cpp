@@ -314,7 +314,7 @@ study::Report run(const Options& opt) {
   };
   std::vector<MoveSpec> jobs = {spec("passive", true, wall_speed), spec("active", false, wall_speed),
                                 spec("active_half_speed", false, 0.5 * wall_speed)};
-  R.has_passive_half = !full;  // the passive rate check at smoke size only (the brief of the study)
+  R.has_passive_half = !full;  // the passive rate check at smoke size only (cheap there)
   if (R.has_passive_half) jobs.push_back(spec("passive_half_speed", true, 0.5 * wall_speed));
   std::vector<MoveResult> res = study::run_pool<MoveResult>(
       jobs, opt.jobs, [](const MoveSpec& m) { return m.s_max / m.speed; },
@@ -468,7 +468,7 @@ study::Report run(const Options& opt) {
   }
   it.push_back(study::shape_item(cs, "Fig 5.14", "fig_5_14b_chains_rest.png", {"widest_chains_vertical_at_rest"},
                                  fmt::format("{:.2f} of the strongest tenth nearer vertical (isotropic {:.2f})", vert_rest, vert_iso)));
-  it.push_back(study::shape_item(cs, "Fig 5.15", "fig_5_15b_passive_rotation.png",
+  it.push_back(study::shape_item(cs, "Fig 5.15", "fig_5_15b_rotation.png",
                                  {"passive_band_inside_cell", "active_band_inside_cell"},
                                  fmt::format("moved soil reaches {:.2f} L passive, {:.2f} L active", R.passive.reach / L, R.active.reach / L)));
   {

@@ -1,0 +1,21 @@
+# written by dem2d::plot; run `gnuplot fig_5_14a_chains_isotropic.gp` to redraw
+reset
+set encoding utf8
+datafile = 'fig_5_14a_chains_isotropic.dat'
+set size ratio -1
+set xlabel 'x [mm]'
+set ylabel 'y [mm]'
+set xrange [-12.8175:228.0675]
+set yrange [-12.8175:107.668821]
+set title 'force chains, isotropic state (5 kPa, before the chain)'
+set key below
+set style fill solid 1.0 border lc rgb '#c8c8c8'
+
+set terminal pngcairo size 1000,800 noenhanced font ',12'
+set output 'fig_5_14a_chains_isotropic.png'
+plot datafile index 0 using 1:2:3 with circles lc rgb '#eeeeee' lw 0.5 notitle, datafile index 1 using 1:2 with filledcurves closed fc rgb '#a50f15' fs solid 1.0 noborder title 'grain-grain normal force (bar width ∝ fn; mean fn 6.711 N/m, 9944 contacts)', datafile index 2 using 1:2 with lines lw 3 lc rgb 'black' notitle
+unset output
+set terminal svg size 1000,800 noenhanced dynamic font ',12'
+set output 'fig_5_14a_chains_isotropic.svg'
+plot datafile index 0 using 1:2:3 with circles lc rgb '#eeeeee' lw 0.5 notitle, datafile index 1 using 1:2 with filledcurves closed fc rgb '#a50f15' fs solid 1.0 noborder title 'grain-grain normal force (bar width ∝ fn; mean fn 6.711 N/m, 9944 contacts)', datafile index 2 using 1:2 with lines lw 3 lc rgb 'black' notitle
+unset output
