@@ -17,7 +17,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <tuple>
 
 namespace dem2d::stress_path {
 
@@ -282,12 +281,6 @@ std::vector<study::Metric> make_metrics(const StudyResult& R) {
   m.push_back({"kp_cbct_c", 1.0 / rankine_ka(pc), nan_v, "-", fmt::format("Rankine K_p({:.2f})", pc)});
   m.push_back({"ka_buct", rankine_ka(pb), thesis::ka_25, "-", fmt::format("Rankine K_a({:.2f})", pb)});
   m.push_back({"kp_buct", 1.0 / rankine_ka(pb), nan_v, "-", fmt::format("Rankine K_p({:.2f})", pb)});
-  // the retaining wall's measured coefficients (its metrics "ka" and "kp_peak")
-  for (const auto& [ours, theirs, th] : {std::tuple<const char*, const char*, double>{"wall_ka_measured", "ka", thesis::wall_ka},
-                                         {"wall_kp_measured", "kp_peak", thesis::wall_kp}}) {
-    const auto w = study::read_study_metric(R.options.out, "wall", theirs);
-    m.push_back({ours, w ? w->value : nan_v, th, "-", w ? w->source : "the retaining-wall study's report is not there yet"});
-  }
   m.push_back({"grains", double(R.sample.grains.size()), nan_v, "-", "the biaxial study's sample"});
   return m;
 }
@@ -585,8 +578,16 @@ study::Text words(const StudyResult& R) {
   fmt::format_to(o, "| CBCT residual | {:.2f} | {:.3f} | {:.2f} | K_a(20) = 0.49 |\n", pc, rankine_ka(pc), 1 / rankine_ka(pc));
   fmt::format_to(o, "| BUCT | {:.2f} | {:.3f} | {:.2f} | K_a(25) = 0.41, \"matching the wall's 0.4\" |\n", pb, rankine_ka(pb),
                  1 / rankine_ka(pb));
-  fmt::format_to(o, "| retaining wall, measured | - | {} | {} | K_a 0.4, K_p 3 (thesis 5.7) |\n",
-                 study::md_number(mv("wall_ka_measured")), study::md_number(mv("wall_kp_measured")));
+  {
+    // The retaining wall's measured coefficients (its metrics "ka" and "kp_peak"), from its
+    // report beside this one or the committed one: words, not metrics, since whether it is
+    // there depends on what ran before (an audit compares metrics by name).
+    const auto ka = study::read_study_metric(R.options.out, "wall", "ka");
+    const auto kp = study::read_study_metric(R.options.out, "wall", "kp_peak");
+    fmt::format_to(o, "| retaining wall, measured{} | - | {} | {} | K_a 0.4, K_p 3 (thesis 5.7) |\n",
+                   ka ? " (" + ka->source + ")" : " (no report of the wall study found)",
+                   study::md_number(ka ? ka->value : study::no_value), study::md_number(kp ? kp->value : study::no_value));
+  }
   x.results = fmt::to_string(b);
 
   // discussion: what the numbers say about the thesis's findings
