@@ -412,10 +412,13 @@ study::Report run(const Options& opt) {
     m.push_back({"rate_check_kp_residual_diff", (Ph.residual - P.residual) / q, no_value, "-", "the same, residual"});
   }
   m.push_back({"dt", R.load.dt, no_value, "s", "0.1 sqrt(m_min / kn)"});
-  m.push_back({"prep_wall_s", u.wall_s, no_value, "s", u.reused ? "reused sample" : "isotropic compression"});
-  m.push_back({"loading_wall_s", R.load.wall_s, no_value, "s", fmt::format("{} steps", R.load.steps)});
-  m.push_back({"passive_wall_s", R.passive.wall_s, no_value, "s", fmt::format("{} steps", R.passive.steps)});
-  m.push_back({"active_wall_s", R.active.wall_s, no_value, "s", fmt::format("{} steps", R.active.steps)});
+  // Steps, not run times, as metrics: a run time changes from run to run, and an audit compares
+  // metrics with their baselines. The run times go in the notes.
+  m.push_back({"loading_steps", double(R.load.steps), no_value, "-",
+               fmt::format("{:.1f} s of wall time; sample preparation {:.1f} s{}", R.load.wall_s, u.wall_s,
+                           u.reused ? " (reused)" : "")});
+  m.push_back({"passive_steps", double(R.passive.steps), no_value, "-", fmt::format("{:.1f} s of wall time", R.passive.wall_s)});
+  m.push_back({"active_steps", double(R.active.steps), no_value, "-", fmt::format("{:.1f} s of wall time", R.active.wall_s)});
 
   std::vector<Check>& cs = rep.checks;
   auto check = [&](const std::string& name, bool pass, const std::string& detail, bool asserted) {
