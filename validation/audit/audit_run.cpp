@@ -46,22 +46,12 @@ std::string utc_now() {
   return date;
 }
 
-std::string run_output(const std::string& cmd) {
-  std::string out;
-  if (FILE* f = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, f)) out += buf;
-    if (pclose(f) != 0) return "";
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
 
 // The committer date of a commit of the source tree ("" when git or the commit is not there).
 std::string commit_date(std::string commit) {
   if (const auto p = commit.find('+'); p != std::string::npos) commit.resize(p);
   if (commit.empty() || commit.find_first_not_of("0123456789abcdef") != std::string::npos) return "";
-  return run_output("git -C '" + std::string(DEM2D_SOURCE_DIR) + "' show -s --format=%cI " + commit + " 2>/dev/null");
+  return study::run_output("git -C '" + std::string(DEM2D_SOURCE_DIR) + "' show -s --format=%cI " + commit + " 2>/dev/null");
 }
 
 std::string study_names() {

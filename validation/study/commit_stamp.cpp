@@ -4,8 +4,6 @@
 
 namespace dem2d::study {
 
-namespace {
-
 std::string run_output(const std::string& cmd) {
   std::string out;
   if (FILE* f = popen(cmd.c_str(), "r")) {
@@ -16,8 +14,6 @@ std::string run_output(const std::string& cmd) {
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   return out;
 }
-
-}  // namespace
 
 std::string source_commit() {
   const std::string src = DEM2D_SOURCE_DIR;

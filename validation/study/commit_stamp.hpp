@@ -8,4 +8,7 @@ namespace dem2d::study {
 
 std::string source_commit();
 
+// What a shell command prints on stdout, trailing newlines and spaces cut; "" when it fails.
+std::string run_output(const std::string& cmd);
+
 }  // namespace dem2d::study

@@ -22,16 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
-    if (c == '\t') { o += "\\t"; continue; }
-    o += c;
-  }
-  return o + "\"";
-}
+std::string jstr(const std::string& s) { return json_string(s); }
 std::string jlist(const std::vector<std::string>& v) {
   std::string o = "[";
   for (std::size_t k = 0; k < v.size(); ++k) o += (k ? ", " : "") + jstr(v[k]);

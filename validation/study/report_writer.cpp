@@ -16,16 +16,7 @@ std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) 
 // A metric's value in full: the shortest text that reads back as the same double, so that
 // `dem2d audit --from` compares the bits the study computed.
 std::string jfull(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
-    if (c == '\t') { o += "\\t"; continue; }
-    o += c;
-  }
-  return o + "\"";
-}
+std::string jstr(const std::string& s) { return json_string(s); }
 // Tabs and newlines would break a row of items.tsv.
 std::string tsv_field(const std::string& s) {
   std::string o;
@@ -213,6 +204,17 @@ void write_items_tsv(const Report& R, const std::string& path) {
       << '\t' << tsv_field(i.status) << '\t' << tsv_field(i.note) << '\t' << jnum(R.wall_s) << '\t'
       << tsv_field(R.commit) << '\t' << tsv_field(R.size) << '\n';
   }
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    if (c == '\t') { o += "\\t"; continue; }
+    o += c;
+  }
+  return o + "\"";
 }
 
 }  // namespace dem2d::study
