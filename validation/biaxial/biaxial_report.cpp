@@ -4,6 +4,7 @@
 // in biaxial_study.cpp through the metrics.
 #include "validation/biaxial/biaxial_study.hpp"
 #include "validation/biaxial/mohr_plot.hpp"
+#include "validation/biaxial/row_series.hpp"
 
 #include "io/h5_file.hpp"
 #include "plot/gnuplot.hpp"
@@ -52,18 +53,6 @@ const Metric* metric(const StudyResult& r, const std::string& name) { return stu
 double mval(const StudyResult& r, const std::string& name) { return study::metric_value(r.metrics, name); }
 double mval_thesis(const StudyResult& r, const std::string& name) { return study::metric_thesis(r.metrics, name); }
 
-// Series of one test's rows, x and y picked by a function.
-template <class FX, class FY>
-plot::Line line_of(const TestResult& t, const std::string& title, const std::string& style, FX fx, FY fy) {
-  plot::Line l;
-  l.title = title;
-  l.style = style;
-  for (const auto& r : t.rows) {
-    l.x.push_back(fx(r));
-    l.y.push_back(fy(r));
-  }
-  return l;
-}
 
 const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a"};
 

@@ -5,6 +5,7 @@
 #include "io/h5_file.hpp"
 #include "plot/pictures.hpp"
 #include "validation/biaxial/mohr_plot.hpp"
+#include "validation/biaxial/row_series.hpp"
 
 #include <fmt/format.h>
 
@@ -19,17 +20,7 @@ using biaxial::Row;
 
 const char* colour[] = {"1b9e77", "d95f02", "7570b3"};
 
-plot::Line line_of(const TestResult& t, const std::string& title, const std::string& style,
-                   const std::function<double(const Row&)>& fx, const std::function<double(const Row&)>& fy) {
-  plot::Line l;
-  l.title = title;
-  l.style = style;
-  for (const auto& r : t.rows) {
-    l.x.push_back(fx(r));
-    l.y.push_back(fy(r));
-  }
-  return l;
-}
+using biaxial::line_of;
 
 double pct_a(const Row& r) { return 100 * r.eps_a; }
 double pct_l(const Row& r) { return 100 * r.eps_l; }
