@@ -265,6 +265,28 @@ BOOST_AUTO_TEST_CASE(bands_from_the_studys_rate_and_time_step_checks) {
   BOOST_TEST(q("rate_check_q_peak_rel_diff").band == 0.9, boost::test_tools::tolerance(1e-12));
 }
 
+BOOST_AUTO_TEST_CASE(ensemble_band_is_half_an_sd_or_the_paired_band) {
+  Quantity q;
+  q.name = "q_res";
+  q.value = 60;
+  q.unit = "kPa";
+  q.band = 3;
+  q.band_kind = "checks";
+  q.band_origin = "half the strain rate changes q_res by +5 %";
+  const Quantity wide = ensemble_quantity(q, 10, 5, "an ensemble");  // 0.5 x 10 > 3
+  BOOST_CHECK_EQUAL(wide.band, 5.0);
+  BOOST_CHECK_EQUAL(wide.band_kind, "ensemble_sd");
+  BOOST_CHECK_EQUAL(wide.samples, 5);
+  BOOST_CHECK(!contains(wide.band_origin, "paired band is larger"));
+  const Quantity kept = ensemble_quantity(q, 4, 5, "an ensemble");  // 0.5 x 4 < 3: the check's
+  BOOST_CHECK_EQUAL(kept.band, 3.0);
+  BOOST_CHECK_EQUAL(kept.sd, 4.0);
+  BOOST_CHECK(contains(kept.band_origin, "paired band is larger and is kept: half the strain rate"));
+  // no spread, or one sample: the paired band unchanged
+  BOOST_CHECK_EQUAL(ensemble_quantity(q, 0, 5, "x").band_kind, "checks");
+  BOOST_CHECK_EQUAL(ensemble_quantity(q, 4, 1, "x").band_kind, "checks");
+}
+
 BOOST_AUTO_TEST_CASE(default_band_has_a_floor) {
   const auto qs = study_quantities({{"loop_area", -3e-14, study::no_value, "kPa", ""}});
   BOOST_TEST(qs[0].band == default_floor);

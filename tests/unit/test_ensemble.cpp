@@ -1,17 +1,20 @@
 // The study layer's plan, runs and ensembles: the spread of a metric (mean, sd, 95 % t
 // interval against hand-computed values), summary.json read back as written, the plan's ids
 // and folders, a run's completeness by its stamp, the assembly of a toy study whose metric is
-// its seed, and the mean-with-band curves from plot_lines data.
+// its seed (and the audit's bands read from it), and the mean-with-band curves from plot_lines
+// data.
 #include <boost/test/unit_test.hpp>
 
 #include "plot/pictures.hpp"
 #include "test_support.hpp"
+#include "validation/audit/audit_run.hpp"
 #include "validation/study/band_figure.hpp"
 #include "validation/study/ensemble.hpp"
 #include "validation/study/ensemble_stats.hpp"
 #include "validation/study/report_writer.hpp"
 #include "validation/study/run_plan.hpp"
 #include "validation/study/summary_json.hpp"
+#include "validation/study/summary_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -168,17 +171,50 @@ BOOST_AUTO_TEST_CASE(assembly_of_a_toy_ensemble) {
   const std::string md = slurp(tmp.file("toy/report.md"));
   BOOST_CHECK(contains(md, "Missing runs") && contains(md, "`toy/seed_3`"));
   BOOST_CHECK(contains(md, "| seed | 2.333 +- 1.5 |"));  // mean 7/3, sd 1.528
-  // the audit's bands: 4 sd over the samples about seed 1's value
-  const std::string bands = slurp(tmp.file("toy/baseline_bands.json"));
-  BOOST_CHECK(contains(bands, "\"name\": \"seed\", \"value\": 1,"));
-  BOOST_CHECK(contains(bands, "\"band_kind\": \"ensemble_sd\""));
-  BOOST_CHECK(contains(bands, "\"samples\": 3"));
-  BOOST_CHECK(!contains(bands, "\"constant\""));  // sd 0: no ensemble band
   execute_run(s, plan[2], o, "k");
   const Assembly all = assemble(s, plan, tmp.file("toy"));
   BOOST_CHECK(all.missing.empty());
   BOOST_CHECK(!all.pass);  // seed 3's asserted check fails: the ensemble's fails
   BOOST_CHECK(contains(slurp(tmp.file("toy/summary.json")), "passes in 3 of 4 samples (fails in toy/seed_3)"));
+
+  // the audit's bands from it (dem2d audit --update --from the folder): seed 1's value, and
+  // max(0.5 sd, the paired band); seeds 1, 2, 3, 4: sd 1.29099, half of it 0.645 (3 digits),
+  // the paired band of "seed" 2 % of 1. "constant" (sd 0) keeps its paired band.
+  audit::AuditOptions ao;
+  ao.size = "smoke";
+  for (const std::string from : {tmp.file("toy"), tmp.dir.string()}) {
+    ao.from = from;
+    const audit::ScopeRun sr = audit::read_study_outputs(ao, s);
+    BOOST_CHECK_EQUAL(sr.run_dir, tmp.file("toy/seed_1"));
+    BOOST_REQUIRE_EQUAL(sr.now.size(), 2u);
+    const audit::Quantity& q = sr.now[0];
+    BOOST_CHECK_EQUAL(q.name, "seed");
+    BOOST_CHECK_EQUAL(q.value, 1.0);
+    BOOST_CHECK_EQUAL(q.band_kind, "ensemble_sd");
+    BOOST_CHECK_CLOSE(q.sd, std::sqrt(5.0 / 3.0), 1e-3);  // 6 digits in summary.json
+    BOOST_CHECK_EQUAL(q.samples, 4);
+    BOOST_CHECK_CLOSE(q.band, 0.645, 1e-9);
+    BOOST_CHECK(contains(q.band_origin, "0.5 x the seed-to-seed sd 1.291"));
+    BOOST_CHECK_EQUAL(sr.now[1].band_kind, "default");
+    BOOST_CHECK_CLOSE(sr.now[1].band, 0.14, 1e-9);
+    BOOST_CHECK(sr.failed_checks.empty());  // seed 1's own checks pass
+  }
+  // another study reads it (summary_reader.hpp): the mean with its spread, or seed 1's own
+  const auto mean = read_study_metric(tmp.file("other"), "toy", "seed");
+  BOOST_REQUIRE(mean);
+  BOOST_CHECK_CLOSE(mean->value, 2.5, 1e-9);
+  BOOST_CHECK_EQUAL(mean->samples, 4);
+  BOOST_CHECK_CLOSE(mean->sd, std::sqrt(5.0 / 3.0), 1e-3);
+  BOOST_CHECK(contains(mean->source, "mean of 4 samples, beside this report"));
+  const auto first = read_study_metric(tmp.file("other"), "toy", "seed", Sample::first);
+  BOOST_REQUIRE(first);
+  BOOST_CHECK_EQUAL(first->value, 1.0);
+  BOOST_CHECK(contains(first->source, "its first sample toy/seed_1"));
+  BOOST_CHECK(!read_study_metric(tmp.file("other"), "toy", "no_such_metric"));
+
+  ao.size = "full";
+  ao.from = tmp.file("toy");
+  BOOST_CHECK(contains(error_of([&] { audit::read_study_outputs(ao, s); }), "is of size smoke; expected full"));
 }
 
 BOOST_AUTO_TEST_CASE(band_of_curves_on_other_grids) {

@@ -4,7 +4,7 @@
 #include "validation/audit/audit_report.hpp"
 #include "validation/audit/band_rules.hpp"
 #include "validation/audit/curve_file.hpp"
-#include "validation/audit/json_value.hpp"
+#include "validation/study/json_value.hpp"
 #include "validation/study/commit_stamp.hpp"
 #include "validation/study/job_pool.hpp"
 #include "verification/case.hpp"
@@ -20,6 +20,12 @@
 #include <unistd.h>
 
 namespace dem2d::audit {
+
+using study::Json;
+using study::json_number;
+using study::json_quote;
+using study::parse_json;
+using study::read_json_file;
 
 namespace fs = std::filesystem;
 
@@ -111,39 +117,6 @@ ScopeRun run_verification(const AuditOptions& o) {
   return s;
 }
 
-ScopeRun read_study_outputs(const AuditOptions& o, const study::Study& st) {
-  ScopeRun s;
-  s.scope = st.name;
-  s.study = &st;
-  s.run_dir = o.from + "/" + st.name;
-  const std::string path = s.run_dir + "/summary.json";
-  if (!fs::exists(path)) throw InputError(fmt::format("audit --from {}: no {}; run `dem2d reproduce {} --size {} --out {}` first",
-                                                      o.from, path, st.name, o.size, s.run_dir));
-  const Json j = read_json_file(path);
-  const std::string size = j.string("size", path);
-  if (size != o.size)
-    throw InputError(fmt::format("audit --from {}: {} is of size {}; expected {} (--size)", o.from, path, size, o.size));
-  s.commit = j.string_or("commit", "unknown");
-  s.wall_s = j.number_or("wall_s", 0);
-  std::vector<study::Metric> ms;
-  for (const auto& m : j.array("metrics", path)) {
-    study::Metric x;
-    x.name = m.string("name", path);
-    x.value = m.number("value", path);
-    x.unit = m.string_or("unit", "");
-    x.note = m.string_or("note", "");
-    ms.push_back(x);
-  }
-  if (const Json* cs = j.get("checks"))
-    for (const auto& c : cs->items) {
-      const Json* pass = c.get("pass");
-      const Json* asserted = c.get("asserted");
-      if (pass && !pass->b && (!asserted || asserted->b)) s.failed_checks.push_back(c.string_or("name", "?"));
-    }
-  s.now = study_quantities(ms);
-  return s;
-}
-
 ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std::string& runs) {
   ScopeRun s;
   s.scope = st.name;
@@ -206,7 +179,13 @@ void write_scope_baseline(const AuditOptions& o, const ScopeRun& s, const Baseli
     b.history.insert(b.history.end(), old->history.begin(), old->history.end());
   }
   b.quantities = s.now;
-  for (auto& q : b.quantities) q.pass = true;
+  for (auto& q : b.quantities) {
+    q.pass = true;
+    // a rerun of one sample keeps the ensemble's spread of the baseline it replaces, until the
+    // ensemble is run again (--from its folder)
+    if (const Quantity* p = old ? old->find(q.name) : nullptr; p && p->band_kind == "ensemble_sd" && q.band_kind != "ensemble_sd")
+      q = ensemble_quantity(q, p->sd, p->samples, fmt::format("carried from the baseline of {}", old->commit));
+  }
   const std::string path = baseline_path(o.against, s.scope, b.size);
   write_baseline(b, path);
   std::size_t curves = 0;
@@ -228,6 +207,75 @@ void write_scope_baseline(const AuditOptions& o, const ScopeRun& s, const Baseli
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<study::Metric> summary_metrics(const Json& j, const std::string& path) {
+  std::vector<study::Metric> ms;
+  for (const auto& m : j.array("metrics", path)) {
+    study::Metric x;
+    x.name = m.string("name", path);
+    x.value = m.number("value", path);
+    x.unit = m.string_or("unit", "");
+    x.note = m.string_or("note", "");
+    ms.push_back(x);
+  }
+  return ms;
+}
+
+}  // namespace
+
+// The outputs of an earlier `dem2d reproduce` (--from): FROM/<study>/, or FROM itself when it
+// is that study's folder. An ensemble's folder (`--seeds K`, validation/study/ensemble.hpp)
+// gives the first sample's values (the sample a plain run makes and the audit reruns) with its
+// paired bands, widened to the ensemble's (band_rules.hpp) by each metric's seed-to-seed sd.
+ScopeRun read_study_outputs(const AuditOptions& o, const study::Study& st) {
+  ScopeRun s;
+  s.scope = st.name;
+  s.study = &st;
+  s.run_dir = o.from + "/" + st.name;
+  if (!fs::exists(s.run_dir + "/summary.json") && fs::exists(o.from + "/summary.json") &&
+      read_json_file(o.from + "/summary.json").string_or("study", "") == st.name)
+    s.run_dir = o.from;
+  std::string path = s.run_dir + "/summary.json";
+  if (!fs::exists(path)) throw InputError(fmt::format("audit --from {}: no {}; run `dem2d reproduce {} --size {} --out {}` first",
+                                                      o.from, path, st.name, o.size, s.run_dir));
+  Json j = read_json_file(path);
+  const std::string size = j.string("size", path);
+  if (size != o.size)
+    throw InputError(fmt::format("audit --from {}: {} is of size {}; expected {} (--size)", o.from, path, size, o.size));
+  // an ensemble: the spread of each metric, then the first sample's own outputs
+  std::map<std::string, std::pair<double, int>> spread;
+  std::string ensemble;
+  if (const Json* runs = j.get("runs"); runs && j.number_or("samples", 1) >= 2) {
+    for (const auto& m : j.array("metrics", path))
+      spread[m.string("name", path)] = {m.number_or("sd", study::no_value), int(m.number_or("n", 0))};
+    const std::string first = runs->items.empty() ? "" : runs->items.front().s;
+    const std::string folder = s.run_dir + "/" + first.substr(first.find('/') + 1);
+    if (first.empty() || !fs::exists(folder + "/summary.json"))
+      throw InputError(fmt::format("audit --from {}: the ensemble in {} names its first run '{}' but {}/summary.json "
+                                   "is not there", o.from, s.run_dir, first, folder));
+    ensemble = fmt::format("dem2d reproduce {} --size {} --seeds {}, at {}", st.name, size,
+                           int(j.number_or("seeds", 0)), j.string_or("commit", "unknown"));
+    s.run_dir = folder;
+    path = folder + "/summary.json";
+    j = read_json_file(path);
+  }
+  s.commit = j.string_or("commit", "unknown");
+  s.wall_s = j.number_or("wall_s", 0);
+  if (const Json* cs = j.get("checks"))
+    for (const auto& c : cs->items) {
+      const Json* pass = c.get("pass");
+      const Json* asserted = c.get("asserted");
+      if (pass && !pass->b && (!asserted || asserted->b)) s.failed_checks.push_back(c.string_or("name", "?"));
+    }
+  s.now = study_quantities(summary_metrics(j, path));
+  if (!ensemble.empty())
+    for (auto& q : s.now)
+      if (const auto it = spread.find(q.name); it != spread.end())
+        q = ensemble_quantity(q, it->second.first, it->second.second, ensemble);
+  return s;
+}
 
 std::string setting_notes(const ScopeRun& s) {
   std::string o;

@@ -57,6 +57,11 @@ struct AuditResult {
 // updating).
 AuditResult run_audit(const AuditOptions& o);
 
+// A study's outputs read back (--from): o.from/<study>/ or o.from itself when it is that
+// study's folder; from an ensemble's folder, the first sample's values with the ensemble's
+// bands (band_rules.hpp). InputError when the folder holds no summary of that study and size.
+ScopeRun read_study_outputs(const AuditOptions& o, const study::Study& st);
+
 // The notes on settings that changed nothing in a scope ("" : none).
 std::string setting_notes(const ScopeRun& s);
 

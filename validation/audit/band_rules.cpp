@@ -114,6 +114,20 @@ std::vector<Quantity> study_quantities(const std::vector<study::Metric>& metrics
   return out;
 }
 
+Quantity ensemble_quantity(Quantity q, double sd, int samples, const std::string& source) {
+  if (!(sd > 0) || samples < 2 || !std::isfinite(q.value)) return q;
+  const double b = round3(ensemble_band_sds * sd);
+  const bool floor = q.band > b;
+  q.band_origin = fmt::format("{:g} x the seed-to-seed sd {:.4g} {} of {} samples ({}){}", ensemble_band_sds, sd, q.unit,
+                              samples, source,
+                              floor ? fmt::format("; the paired band is larger and is kept: {}", q.band_origin) : "");
+  q.band = std::max(q.band, b);
+  q.band_kind = "ensemble_sd";
+  q.sd = sd;
+  q.samples = samples;
+  return q;
+}
+
 Quantity verification_quantity(const std::string& case_name, const verify::Result& r) {
   Quantity q;
   q.name = case_name + "/" + r.quantity;

@@ -3,7 +3,7 @@
 #include "core/simd.hpp"
 #include "core/types.hpp"
 #include "plot/gnuplot.hpp"
-#include "validation/audit/json_value.hpp"
+#include "validation/study/json_value.hpp"
 
 #include <fmt/format.h>
 
@@ -18,6 +18,12 @@
 #endif
 
 namespace dem2d::audit {
+
+using study::Json;
+using study::json_number;
+using study::json_quote;
+using study::parse_json;
+using study::read_json_file;
 
 const Quantity* Baseline::find(const std::string& name) const {
   for (const auto& q : quantities)

@@ -11,8 +11,8 @@
 // band_kind says how the band was found: "tolerance" (a verification row's stated tolerance),
 // "checks" (the rate and time-step checks the study runs, validation/audit/band_rules.hpp),
 // "check_size" (a check's own difference), "default" (a stated fraction of the value), or
-// "ensemble_sd" (k standard deviations over samples of other seeds: "sd" and "samples" hold
-// them; the reader accepts them today, nothing writes them yet).
+// "ensemble_sd" (the larger of a stated multiple of the seed-to-seed standard deviation and
+// the paired band, band_rules.hpp: "sd" and "samples" hold the ensemble's spread).
 #pragma once
 #include "validation/study/study.hpp"
 

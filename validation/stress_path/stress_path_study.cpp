@@ -8,6 +8,7 @@
 #include "validation/study/report_writer.hpp"
 #include "validation/study/sample_cache.hpp"
 #include "validation/study/summary_reader.hpp"
+#include "validation/wall/rankine.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -55,8 +56,8 @@ biaxial::TestSpec buct_spec(const std::string& size, double sigma0) {
 
 double rel_diff(double a, double ref) { return std::abs(ref) > 0 ? (a - ref) / std::abs(ref) : nan_v; }
 
-// Rankine (thesis eqs. 5.5-5.8): K_a = tan^2(45 - phi/2), K_p = 1 / K_a.
-double rankine_ka(double phi_deg) { return std::pow(std::tan((45.0 - 0.5 * phi_deg) * pi / 180.0), 2); }
+// Rankine (thesis eqs. 5.4, 5.6; validation/wall/rankine.hpp): K_p = 1 / K_a.
+using wall::rankine_ka;
 
 Envelope fit_or_nan(const std::vector<Circle>& cs) {
   std::vector<Circle> ok;
@@ -661,13 +662,13 @@ study::Text words(const StudyResult& R) {
   {
     std::string same;
     for (const auto& s : R.cbct_sum) {
-      const auto b = study::read_study_metric(R.options.out, "biaxial", "q_peak_" + s.name);
+      const auto b = study::read_study_metric(R.options.out, "biaxial", "q_peak_" + s.name, study::Sample::first);
       if (b && b->size == R.options.size)
         same += fmt::format("{}{}: {:+.2g} %", same.empty() ? "" : ", ", s.name, 100 * rel_diff(s.q_peak / 1e3, b->value));
     }
     if (!same.empty())
       d += fmt::format("- **The same CBCTs as the biaxial study.** q_peak against the biaxial report's ({}): {}.\n",
-                       study::read_study_metric(R.options.out, "biaxial", "q_peak_s3_50kPa")->source, same);
+                       study::read_study_metric(R.options.out, "biaxial", "q_peak_s3_50kPa", study::Sample::first)->source, same);
   }
   x.discussion = d;
   x.regenerate = fmt::format(

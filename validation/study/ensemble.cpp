@@ -2,8 +2,8 @@
 
 #include "core/types.hpp"
 #include "validation/study/band_figure.hpp"
-#include "validation/study/baseline_bands.hpp"
 #include "validation/study/ensemble_stats.hpp"
+#include "validation/study/json_value.hpp"
 #include "validation/study/report_writer.hpp"
 #include "validation/study/summary_json.hpp"
 
@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-std::string jstr(const std::string& s) { return json_string(s); }
+std::string jstr(const std::string& s) { return json_quote(s); }
 std::string jlist(const std::vector<std::string>& v) {
   std::string o = "[";
   for (std::size_t k = 0; k < v.size(); ++k) o += (k ? ", " : "") + jstr(v[k]);
@@ -271,9 +271,6 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     f << fmt::to_string(b);
   }
 
-  std::vector<BandInput> bands;
-  for (const auto& m : ms) bands.push_back({m.first.name, m.first.unit, m.values.front(), m.s.sd, m.s.n});
-  write_baseline_bands(study.name, r0.size, commit, a.present.front(), bands, out + "/baseline_bands.json");
   return a;
 }
 

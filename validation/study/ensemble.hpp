@@ -5,8 +5,8 @@
 // passes in every sample; each figure drawn by plot_lines as the mean curve with a +- sd band
 // (band_figure.hpp), other figures as drawn in the first run; the thesis's numbers against
 // the interval. Writes summary.json (report_writer.hpp's schema, a metric's value being the
-// mean, with sd, ci95, n and the values of each sample added), report.md, items.tsv, and
-// baseline_bands.json (the bands of dem2d audit: baseline_bands.hpp).
+// mean, with sd, ci95, n and the values of each sample added), report.md and items.tsv.
+// `dem2d audit --update --from` the folder takes the audit's bands from it (band_rules.hpp).
 #pragma once
 #include "validation/study/run_plan.hpp"
 #include "validation/study/study.hpp"

@@ -1,6 +1,7 @@
 #include "validation/study/report_writer.hpp"
 
 #include "core/types.hpp"
+#include "validation/study/json_value.hpp"
 
 #include <fmt/format.h>
 
@@ -13,10 +14,9 @@ namespace dem2d::study {
 namespace {
 
 std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-// A metric's value in full: the shortest text that reads back as the same double, so that
-// `dem2d audit --from` compares the bits the study computed.
-std::string jfull(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
-std::string jstr(const std::string& s) { return json_string(s); }
+// A metric's value in full (json_number: the shortest text that reads back as the same
+// double), so that `dem2d audit --from` compares the bits the study computed.
+std::string jstr(const std::string& s) { return json_quote(s); }
 // Tabs and newlines would break a row of items.tsv.
 std::string tsv_field(const std::string& s) {
   std::string o;
@@ -109,7 +109,7 @@ void write_summary_json(const Report& R, const std::string& path) {
      << ",\n \"metrics\": [\n";
   for (std::size_t k = 0; k < R.metrics.size(); ++k) {
     const Metric& m = R.metrics[k];
-    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << jfull(m.value) << ", \"thesis\": " << jnum(m.thesis)
+    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << json_number(m.value) << ", \"thesis\": " << jnum(m.thesis)
        << ", \"unit\": " << jstr(m.unit) << ", \"note\": " << jstr(m.note) << "}"
        << (k + 1 < R.metrics.size() ? ",\n" : "\n");
   }
@@ -204,17 +204,6 @@ void write_items_tsv(const Report& R, const std::string& path) {
       << '\t' << tsv_field(i.status) << '\t' << tsv_field(i.note) << '\t' << jnum(R.wall_s) << '\t'
       << tsv_field(R.commit) << '\t' << tsv_field(R.size) << '\n';
   }
-}
-
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
-    if (c == '\t') { o += "\\t"; continue; }
-    o += c;
-  }
-  return o + "\"";
 }
 
 }  // namespace dem2d::study

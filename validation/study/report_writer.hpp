@@ -24,9 +24,6 @@ Item numeric_item(const std::vector<Metric>& metrics, const std::string& id, con
 Item shape_item(const std::vector<Check>& checks, const std::string& id, const std::string& file,
                 const std::vector<std::string>& check_names, const std::string& note = "");
 
-// A JSON string literal: quotes and backslashes escaped, newlines and tabs as \n and \t.
-std::string json_string(const std::string& s);
-
 // Helpers for the studies' own Markdown.
 std::string md_number(double v, int precision = 3);  // "-" for NaN
 const Metric* find_metric(const std::vector<Metric>& metrics, const std::string& name);  // nullptr: absent

@@ -1,35 +1,56 @@
 #include "validation/study/summary_reader.hpp"
 
+#include "validation/study/json_value.hpp"
+
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 namespace dem2d::study {
 
+namespace fs = std::filesystem;
+
 std::optional<ForeignMetric> read_study_metric(const std::string& out, const std::string& study,
-                                               const std::string& metric) {
-  const std::string here = (std::filesystem::path(out) / ".." / study / "summary.json").lexically_normal().string();
-  const std::string repo = std::string(DEM2D_SOURCE_DIR) + "/reports/" + study + "/summary.json";
-  // metric names are [A-Za-z0-9_]: no regex escaping needed; a null value (NaN) is no match
-  const std::regex re("\"name\": \"" + metric + "\", \"value\": ([-0-9.eE+]+)");
-  static const std::regex size_re("\"size\": \"([a-z]+)\"");
-  for (const std::string& p : {here, repo}) {
-    std::ifstream f(p);
-    if (!f) continue;
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string text = ss.str();
-    std::smatch m;
-    if (!std::regex_search(text, m, re)) continue;
-    std::smatch sz;
-    ForeignMetric r;
-    r.value = std::stod(m[1].str());
-    r.size = std::regex_search(text, sz, size_re) ? sz[1].str() : "?";
-    r.source = fmt::format("reports/{}/summary.json ({} size{})", study, r.size, p == here ? ", beside this report" : "");
-    return r;
+                                               const std::string& metric, Sample which) {
+  const std::string here = (fs::path(out) / ".." / study).lexically_normal().string();
+  const std::string repo = std::string(DEM2D_SOURCE_DIR) + "/reports/" + study;
+  for (const std::string& dir : {here, repo}) {
+    std::string path = dir + "/summary.json";
+    if (!fs::exists(path)) continue;
+    try {
+      Json j = read_json_file(path);
+      const int samples = int(j.number_or("samples", 1));
+      const Json* runs = j.get("runs");
+      std::string what;
+      if (samples >= 2 && which == Sample::first && runs && !runs->items.empty()) {
+        // the first sample's own summary: <dir>/<run id after "study/">/summary.json
+        const std::string id = runs->items.front().s;
+        path = dir + "/" + id.substr(id.find('/') + 1) + "/summary.json";
+        if (!fs::exists(path)) continue;
+        j = read_json_file(path);
+        what = ", its first sample " + id;
+      } else if (samples >= 2) {
+        what = fmt::format(", mean of {} samples", samples);
+      }
+      for (const auto& m : j.array("metrics", path)) {
+        if (m.string_or("name", "") != metric) continue;
+        const double v = m.number_or("value", no_value);
+        if (!std::isfinite(v)) break;
+        ForeignMetric r;
+        r.value = v;
+        r.size = j.string_or("size", "?");
+        if (what.rfind(", mean", 0) == 0) {
+          r.sd = m.number_or("sd", no_value);
+          r.samples = samples;
+        }
+        r.source = fmt::format("reports/{}/summary.json ({} size{}{})", study, r.size, what,
+                               dir == here ? ", beside this report" : "");
+        return r;
+      }
+    } catch (const std::exception&) {
+      continue;  // not a summary we can read: as if absent
+    }
   }
   return std::nullopt;
 }

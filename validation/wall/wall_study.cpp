@@ -6,6 +6,8 @@
 #include "validation/study/progress.hpp"
 #include "validation/study/report_writer.hpp"
 #include "validation/study/sample_cache.hpp"
+#include "validation/study/summary_reader.hpp"
+#include "validation/wall/rankine.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -14,8 +16,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-#include <sstream>
 
 namespace dem2d::wall {
 
@@ -60,37 +60,23 @@ constexpr double wall_speed = 5e-4;
 constexpr double passive_s_max = 0.05, active_s_max = 0.01;  // S / H at the end
 double ramp_time_for(const std::string& size) { return size == "full" ? 0.3 : 0.15; }
 
-// phi_peak and phi_c of the biaxial study (its summary.json beside ours, else the committed one).
+// phi_peak and phi_c of the biaxial study (its summary.json beside ours, else the committed one;
+// an ensemble's mean), for the Rankine references: words of the report, not metrics, because
+// which report is there depends on what ran before.
 struct Phi {
   double peak = thesis::phi_peak, crit = thesis::phi_c;
   std::string source = "none found: the thesis's 30 and 20 deg";
 };
 Phi biaxial_phi(const std::string& out) {
   Phi p;
-  const std::string here = (std::filesystem::path(out) / ".." / "biaxial" / "summary.json").lexically_normal().string();
-  const std::string repo = std::string(DEM2D_SOURCE_DIR) + "/reports/biaxial/summary.json";
-  for (const std::string& f : {here, repo}) {
-    std::ifstream in(f);
-    if (!in) continue;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    std::smatch a, b, sz;
-    static const std::regex pk("\"name\": \"phi_peak\", \"value\": ([-0-9.eE+]+)");
-    static const std::regex pc("\"name\": \"phi_c\", \"value\": ([-0-9.eE+]+)");
-    static const std::regex size_re("\"size\": \"([a-z]+)\"");
-    if (!std::regex_search(text, a, pk) || !std::regex_search(text, b, pc)) continue;
-    p.peak = std::stod(a[1].str());
-    p.crit = std::stod(b[1].str());
-    p.source = fmt::format("reports/biaxial/summary.json ({} size{})",
-                           std::regex_search(text, sz, size_re) ? sz[1].str() : "?", f == here ? ", beside this report" : "");
-    return p;
-  }
+  const auto pk = study::read_study_metric(out, "biaxial", "phi_peak");
+  const auto pc = study::read_study_metric(out, "biaxial", "phi_c");
+  if (!pk || !pc) return p;
+  p.peak = pk->value;
+  p.crit = pc->value;
+  p.source = pk->source;
   return p;
 }
-
-double rankine_kp(double phi_deg) { const double t = std::tan(pi / 4 + phi_deg * pi / 360); return t * t; }
-double rankine_ka(double phi_deg) { const double t = std::tan(pi / 4 - phi_deg * pi / 360); return t * t; }
 
 // ---------------------------------------------------------------------------------------
 // Reductions
@@ -396,13 +382,6 @@ study::Report run(const Options& opt) {
   m.push_back({"active_e_end", A.e_end, no_value, "-", ""});
   m.push_back({"passive_moved_reach", R.passive.reach / L, no_value, "L", "farthest backfill grain moved by more than S/2, from the wall"});
   m.push_back({"active_moved_reach", R.active.reach / L, no_value, "L", "the same, active"});
-  m.push_back({"rankine_passive_wedge", rankine_passive_len / L, no_value, "L", fmt::format("H tan(45 + phi/2), phi = {:.1f}", phi.peak)});
-  m.push_back({"rankine_active_wedge", rankine_active_len / L, no_value, "L", fmt::format("H tan(45 - phi/2), phi = {:.1f}", phi.peak)});
-  m.push_back({"phi_peak_own", phi.peak, thesis::phi_peak, "deg", phi.source});
-  m.push_back({"phi_c_own", phi.crit, thesis::phi_c, "deg", phi.source});
-  m.push_back({"rankine_kp_phi_peak", rankine_kp(phi.peak), 3.0, "-", "tan^2(45 + phi_peak/2); thesis Kp(30) = 3"});
-  m.push_back({"rankine_ka_phi_peak", rankine_ka(phi.peak), 0.33, "-", "tan^2(45 - phi_peak/2); thesis Ka(30) = 0.33"});
-  m.push_back({"rankine_ka_phi_c", rankine_ka(phi.crit), 0.49, "-", "tan^2(45 - phi_c/2); thesis Ka(20) = 0.49"});
   m.push_back({"inertial_number", R.passive.rows.empty() ? no_value : R.passive.rows.front().inertial, no_value, "-",
                fmt::format("(v/H) d_mean sqrt(rho / q_u), v = {:.1e} m/s", wall_speed)});
   m.push_back({"rate_check_ka_diff", (Ah.end - A.end) / q, no_value, "-", "half speed minus study speed"});

@@ -1,4 +1,4 @@
-#include "validation/audit/json_value.hpp"
+#include "validation/study/json_value.hpp"
 
 #include "core/types.hpp"
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-namespace dem2d::audit {
+namespace dem2d::study {
 
 namespace {
 
@@ -226,4 +226,4 @@ std::string json_number(double v) {
   return fmt::format("{}", v);  // the shortest text that reads back as the same bits
 }
 
-}  // namespace dem2d::audit
+}  // namespace dem2d::study

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace dem2d::audit {
+namespace dem2d::study {
 
 struct Json {
   enum class Type { null, boolean, number, string, array, object };
@@ -37,4 +37,4 @@ std::string json_quote(const std::string& s);
 // A number as JSON: the shortest text that reads back as the same double; null for NaN.
 std::string json_number(double v);
 
-}  // namespace dem2d::audit
+}  // namespace dem2d::study
