@@ -54,6 +54,8 @@ biaxial::TestSpec buct_spec(const std::string& size, double sigma0) {
   return s;
 }
 
+std::string rows_word(std::size_t n) { return fmt::format("{} row{}", n, n == 1 ? "" : "s"); }
+
 double rel_diff(double a, double ref) { return std::abs(ref) > 0 ? (a - ref) / std::abs(ref) : nan_v; }
 
 // Rankine (thesis eqs. 5.4, 5.6; validation/wall/rankine.hpp): K_p = 1 / K_a.
@@ -256,7 +258,7 @@ std::vector<study::Metric> make_metrics(const StudyResult& R) {
                  "largest |sigma_1 - sigma_0| / sigma_0 before the flow point"});
     m.push_back({"sigma1_dev_post_mean_" + t, 100 * s.sigma1_dev_post_mean, nan_v, "%", "its mean after the flow point"});
     m.push_back({"sigma1_dev_post_max_" + t, 100 * s.sigma1_dev_post_max, nan_v, "%",
-                 fmt::format("its largest after the flow point; {} rows above 5 %", s.sigma1_rows_post_above_5pct)});
+                 fmt::format("its largest after the flow point; {} above 5 %", rows_word(s.sigma1_rows_post_above_5pct))});
     m.push_back({"inertial_number_max_" + t, s.inertial_max, nan_v, "-", "largest over the rows"});
     m.push_back({"friction_mob_median_" + t, s.fric_mob, nan_v, "-", "median |Ft| / (mu_s Fn) at q_max"});
     m.push_back({"rolling_mob_median_" + t, s.roll_mob, nan_v, "-", "median |M| / (lambda Fn) at q_max"});
@@ -298,9 +300,9 @@ std::vector<study::Check> evaluate_checks(const StudyResult& R) {
     // unload the platens for a row or two: up to 11 % on the full sample, measured)
     cs.push_back({"buct_holds_sigma1_" + s.name, s.sigma1_max_dev < 0.02 && s.sigma1_dev_post_mean < 0.02,
                   fmt::format("|sigma_1 - sigma_0| / sigma_0: largest {:.2f} % before the flow point, mean {:.2f} % "
-                              "after it (largest {:.2f} %, {} rows above 5 %) (need < 2 % and < 2 %)",
+                              "after it (largest {:.2f} %, {} above 5 %) (need < 2 % and < 2 %)",
                               100 * s.sigma1_max_dev, 100 * s.sigma1_dev_post_mean, 100 * s.sigma1_dev_post_max,
-                              s.sigma1_rows_post_above_5pct)});
+                              rows_word(s.sigma1_rows_post_above_5pct))});
     // failure is reached by the stress path, well above the target's floor
     const bool flow = std::isfinite(s.eps_l_flow) && s.target_at_max > lateral_floor * s.sigma0 * 1.5;
     cs.push_back({"buct_reaches_failure_" + s.name, flow,
@@ -631,9 +633,9 @@ study::Text words(const StudyResult& R) {
         100 * mid->dilating_fraction, 100 * mid->eps_v_end, 100 * R.cbct_sum[1].eps_v_min, 100 * R.cbct_sum[1].eps_v_end);
     d += fmt::format(
         "- **Control.** sigma_1 stays within {:.2f} % of sigma_0 while the path is stress-controlled; past failure "
-        "its mean departure is {:.2f} %, with {} rows above 5 % (largest {:.1f} %): slip events of the failing "
+        "its mean departure is {:.2f} %, with {} above 5 % (largest {:.1f} %): slip events of the failing "
         "sample unload the platens for a row or two before their servo catches up.\n",
-        100 * mid->sigma1_max_dev, 100 * mid->sigma1_dev_post_mean, mid->sigma1_rows_post_above_5pct,
+        100 * mid->sigma1_max_dev, 100 * mid->sigma1_dev_post_mean, rows_word(mid->sigma1_rows_post_above_5pct),
         100 * mid->sigma1_dev_post_max);
   }
   {

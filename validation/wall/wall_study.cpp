@@ -583,8 +583,12 @@ study::Report run(const Options& opt) {
 }  // namespace
 
 study::Study study() {
-  return {"wall", "retaining wall: flexible chain load, at-rest, active and passive pressure, Rankine",
-          "5.5-5.8, Figs 5.9-5.19", run, nullptr};
+  study::Study s{"wall", "retaining wall: flexible chain load, at-rest, active and passive pressure, Rankine",
+                 "5.5-5.8, Figs 5.9-5.19", run, nullptr};
+  // K against q_u on the ramp; K against S/H, passive and active (with the rate check's curve
+  // where the size runs one)
+  s.overlay = {{"fig_5_11_k_ramp", {"K = sigma_h / q_u"}}, {"fig_5_18a_passive_k", {}}, {"fig_5_18b_active_k", {}}};
+  return s;
 }
 
 }  // namespace dem2d::wall
