@@ -10,14 +10,17 @@
 #include "validation/audit/baseline_file.hpp"
 #include "validation/audit/comparison.hpp"
 #include "validation/audit/curve_file.hpp"
+#include "validation/study/report_writer.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <cstring>
 #include <ostream>
 #include <limits>
 
 using namespace dem2d;
 using namespace dem2d::audit;
+namespace fs = std::filesystem;
 using dem2d::test::contains;
 using dem2d::test::error_of;
 
@@ -285,6 +288,47 @@ BOOST_AUTO_TEST_CASE(ensemble_band_is_half_an_sd_or_the_paired_band) {
   // no spread, or one sample: the paired band unchanged
   BOOST_CHECK_EQUAL(ensemble_quantity(q, 0, 5, "x").band_kind, "checks");
   BOOST_CHECK_EQUAL(ensemble_quantity(q, 4, 1, "x").band_kind, "checks");
+}
+
+BOOST_AUTO_TEST_CASE(update_from_one_run_keeps_the_ensembles_sd) {
+  // a baseline with an ensemble band, then --update --from the outputs of one run: the new
+  // value, the band max(0.5 sd, the paired band) with the old sd
+  test::TmpDir tmp("dem2d_audit_");
+  study::Report r;
+  r.study = "three_grains";
+  r.size = "smoke";
+  r.commit = "abc";
+  r.metrics = {{"k0_plateau", 0.43, study::no_value, "-", ""}, {"fresh", 2.0, study::no_value, "-", ""}};
+  fs::create_directories(tmp.file("from/three_grains"));
+  study::write_summary_json(r, tmp.file("from/three_grains/summary.json"));
+  Baseline b = base_of({qty("k0_plateau", 0.41, 0.05, "ensemble_sd")});
+  b.scope = "three_grains";
+  b.quantities[0].sd = 0.1;
+  b.quantities[0].samples = 5;
+  fs::create_directories(tmp.file("b"));
+  write_baseline(b, baseline_path(tmp.file("b"), "three_grains", "smoke"));
+  AuditOptions o;
+  o.from = tmp.file("from");
+  o.against = tmp.file("b");
+  o.studies = {"three_grains"};
+  o.verification = false;
+  o.update = true;
+  o.why = "test";
+  o.progress = false;
+  run_audit(o);
+  const Baseline n = read_baseline(baseline_path(tmp.file("b"), "three_grains", "smoke"));
+  const Quantity* k = n.find("k0_plateau");
+  BOOST_REQUIRE(k);
+  BOOST_TEST(k->value == 0.43);
+  BOOST_TEST(k->band_kind == "ensemble_sd");
+  BOOST_TEST(k->band == 0.05);  // 0.5 x 0.1 > 2 % of 0.43
+  BOOST_TEST(k->sd == 0.1);
+  BOOST_TEST(k->samples == 5);
+  BOOST_TEST(contains(k->band_origin, "carried from the baseline of abc"));
+  const Quantity* f = n.find("fresh");  // not in the old baseline: its paired band
+  BOOST_REQUIRE(f);
+  BOOST_TEST(f->band_kind == "default");
+  BOOST_TEST(n.history.size() == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(default_band_has_a_floor) {
