@@ -15,13 +15,22 @@ std::string run_output(const std::string& cmd) {
   return out;
 }
 
-std::string source_commit() {
+namespace {
+
+std::string read_source_commit() {
   const std::string src = DEM2D_SOURCE_DIR;
   const std::string head = run_output("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (head.empty()) return DEM2D_GIT_COMMIT;
   const std::string dirty = run_output("git -C '" + src +
                                        "' status --porcelain -- src validation verification CMakeLists.txt 2>/dev/null");
   return dirty.empty() ? head : head + "+dirty";
+}
+
+}  // namespace
+
+std::string source_commit() {
+  static const std::string commit = read_source_commit();  // thread-safe (C++11 statics)
+  return commit;
 }
 
 }  // namespace dem2d::study
