@@ -1,0 +1,18 @@
+# written by dem2d::plot; run `gnuplot check_rate_q.gp` to redraw
+reset
+set encoding utf8
+datafile = 'check_rate_q.dat'
+set xlabel 'axial strain [%]'
+set ylabel 'q [kPa]'
+set title 'strain-rate check: s3_100kPa (4006 grains)'
+set grid
+set key box opaque
+
+set terminal pngcairo size 1000,800 noenhanced font ',12'
+set output 'check_rate_q.png'
+plot datafile index 0 using 1:2 with lines lc rgb 0x1b9e77 lw 2 title 'eps_dot = 0.292 1/s, eps = 0.1', datafile index 1 using 1:2 with lines lc rgb 0xd95f02 lw 2 title 'eps_dot = 0.146 1/s, eps = 0.1'
+unset output
+set terminal pdfcairo size 10in,8in noenhanced font ',12'
+set output 'check_rate_q.pdf'
+plot datafile index 0 using 1:2 with lines lc rgb 0x1b9e77 lw 2 title 'eps_dot = 0.292 1/s, eps = 0.1', datafile index 1 using 1:2 with lines lc rgb 0xd95f02 lw 2 title 'eps_dot = 0.146 1/s, eps = 0.1'
+unset output
