@@ -251,8 +251,9 @@ study::Report run(const Options& opt) {
   m.push_back({"k0_plateau_slope", plateau_slope, no_value, "per 100 kPa",
                "dK0/d sigma_v over 50-100 kPa on loading (thesis: a slight rise)"});
   m.push_back({"k0_plateau_minus_jaky30", a.k0_plateau - jaky30, no_value, "-", "< 0: below Jaky"});
-  m.push_back({"k0_plateau_jaky_own_phi", mayne_kulhawy(R.phi_own, 1.0), no_value, "-",
-               fmt::format("1 - sin phi with phi = {:.2f} deg of the biaxial study", R.phi_own)});
+  // Jaky and Zeng-Ni at the biaxial study's phi_peak are words of the report (discussion), not
+  // metrics: which biaxial report is there (a smoke one beside, the committed ensemble's mean)
+  // depends on what ran before.
   m.push_back({"sigma_v_k0_below_0.7", s_drop / 1e3, no_value, "kPa", "first loading sigma_v with K0 < 0.7"});
   m.push_back({"k0_at_100kPa", top.k0, no_value, "-", "last loading row"});
   m.push_back({"k0_end_unloading", a.k0_end, no_value, "-", fmt::format("last row, sigma_v = {:.2f} kPa, OCR {:.2f}", rend.syy / 1e3, rend.ocr)});
@@ -268,10 +269,6 @@ study::Report run(const Options& opt) {
   m.push_back({"zeng_ni_se_b", R.fit30.se_b, no_value, "-", "standard error"});
   m.push_back({"zeng_ni_rms", R.fit30.rms, no_value, "-",
                fmt::format("rms residual of K0, {} points, loading from {:.0f} kPa and unloading", R.fit30.points, R.fit_from / 1e3)});
-  m.push_back({"zeng_ni_a_own_phi", R.fit_own.a, no_value, "-", fmt::format("fit at phi = {:.2f} deg, se {:.3g}", R.phi_own, R.fit_own.se_a)});
-  m.push_back({"zeng_ni_b_own_phi", R.fit_own.b, no_value, "-", fmt::format("same, se {:.3g}", R.fit_own.se_b)});
-  m.push_back({"zeng_ni_rms_own_phi", R.fit_own.rms, no_value, "-", "rms residual"});
-  m.push_back({"phi_own", R.phi_own, thesis::phi_deg, "deg", R.phi_own_source});
   m.push_back({"F_start", R.cycle.initial.anisotropy, 1.0, "-", "Phi_xx / Phi_yy at rest before loading"});
   m.push_back({"F_at_100kPa", top.anisotropy, no_value, "-", "last loading row"});
   m.push_back({"F_end", a.f_end, no_value, "-", "at rest after the cycle; thesis: > 1"});
