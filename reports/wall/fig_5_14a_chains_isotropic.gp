@@ -15,7 +15,7 @@ set terminal pngcairo size 1000,800 noenhanced font ',12'
 set output 'fig_5_14a_chains_isotropic.png'
 plot datafile index 0 using 1:2:3 with circles lc rgb '#eeeeee' lw 0.5 notitle, datafile index 1 using 1:2 with filledcurves closed fc rgb '#a50f15' fs solid 1.0 noborder title 'grain-grain normal force (bar width ∝ fn; mean fn 6.711 N/m, 9944 contacts)', datafile index 2 using 1:2 with lines lw 3 lc rgb 'black' notitle
 unset output
-set terminal svg size 1000,800 noenhanced dynamic font ',12'
-set output 'fig_5_14a_chains_isotropic.svg'
+set terminal pdfcairo size 10in,8in noenhanced font ',12'
+set output 'fig_5_14a_chains_isotropic.pdf'
 plot datafile index 0 using 1:2:3 with circles lc rgb '#eeeeee' lw 0.5 notitle, datafile index 1 using 1:2 with filledcurves closed fc rgb '#a50f15' fs solid 1.0 noborder title 'grain-grain normal force (bar width ∝ fn; mean fn 6.711 N/m, 9944 contacts)', datafile index 2 using 1:2 with lines lw 3 lc rgb 'black' notitle
 unset output

@@ -18,7 +18,7 @@ set terminal pngcairo size 1000,800 noenhanced font ',12'
 set output 'fig_5_15b_displacement.png'
 plot datafile index 0 using 1:2:3:4 with circles lc palette lw 0.5, datafile index 1 using 1:2 with lines lw 3 lc rgb 'black'
 unset output
-set terminal svg size 1000,800 noenhanced dynamic font ',12'
-set output 'fig_5_15b_displacement.svg'
+set terminal pdfcairo size 10in,8in noenhanced font ',12'
+set output 'fig_5_15b_displacement.pdf'
 plot datafile index 0 using 1:2:3:4 with circles lc palette lw 0.5, datafile index 1 using 1:2 with lines lw 3 lc rgb 'black'
 unset output
