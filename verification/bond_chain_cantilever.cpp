@@ -9,7 +9,6 @@
 // - V_k / K_Cs (delta_s = y_k - y_{k+1} + r (phi_k + phi_{k+1}), world/bond_stage.cpp).
 // With K_Cr L = EI the continuous cantilever P l^3 / (3 EI) is its limit for long chains.
 #include "verification/case_support.hpp"
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -77,19 +76,15 @@ Result run_load(bool own_weight, double dt_factor) {
   double sum = 0;
   long long n = 0;
   const double t_hold = 25 * T1;
+  double dt = 0;
   auto hook = [&](const World& w) {
+    dt = w.dt;
     if (w.t >= t_hold) { sum += w.g.y[std::size_t(N)]; ++n; }
   };
-  RunOptions opt;
-  opt.quiet = true;
-  opt.write_file = false;
-  Simulation sim(s, opt);
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.run(hook);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = run_in_memory(s, hook);
   // Tolerance 1e-3: the mean over the hold of what the ramp leaves ringing and the geometric
   // non-linearity at a 1 % deflection (1e-4); the two together were 1.4e-4 and 1.9e-4 at dt x 1.
-  return Result::compare(own_weight ? "tip_deflection_own_weight" : "tip_deflection_end_load", sim.world().dt,
+  return Result::compare(own_weight ? "tip_deflection_own_weight" : "tip_deflection_end_load", dt,
                          n ? sum / double(n) : std::nan(""), ref, 1e-3, wall,
                          "discrete beam: shear V/K_Cs and bending M/K_Cr per bond");
 }

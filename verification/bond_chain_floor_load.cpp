@@ -6,7 +6,6 @@
 // being flat, every grain carries its own weight: the bonds pass no vertical load along it.
 #include "verification/case_support.hpp"
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -42,7 +41,9 @@ std::vector<Result> run_case(const Options& opt) {
   double sum = 0, worst = 0;
   long long k = 0;
   const double m = rho * pi * rc * rc;
+  double dt = 0;
   auto hook = [&](const World& w) {
+    dt = w.dt;
     if (w.t < 0.02 + 0.005) return;  // the second half of the hold
     sum += w.walls[0].force.y();
     ++k;
@@ -50,16 +51,9 @@ std::vector<Result> run_case(const Options& opt) {
     for (std::size_t q = 0; q < w.wgrain.size(); ++q)
       worst = std::max(worst, std::abs(w.cw.fn[q] - m * gc) / (m * gc));
   };
-  RunOptions o;
-  o.quiet = true;
-  o.write_file = false;
-  Simulation sim(s, o);
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.run(hook);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall_s = run_in_memory(s, hook);
   // the wall's load is what the grains put on it, downward: -force.y over the chain's length
   const double q = -(sum / double(k)) / (n * 2 * rc);
-  const double dt = sim.world().dt;
   return {Result::compare("q_u_over_g_c", dt, q / gc, pi * rc * rho / 2, 1e-4, wall_s,
                           "eq. 5.12: pi r_c rho / 2 [kg/m^2]"),
           Result::compare("grain_floor_force_spread", dt, worst, 0.0, 1e-3, wall_s,

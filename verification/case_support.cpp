@@ -48,14 +48,13 @@ StageSpec stage(const std::string& name, double duration) {
   return st;
 }
 
-double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook, Simulation** sim_out) {
+double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook) {
   RunOptions opt;
   opt.quiet = true;
   opt.write_file = false;
   Simulation sim(s, opt);
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(hook);
-  (void)sim_out;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

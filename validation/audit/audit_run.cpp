@@ -22,9 +22,6 @@
 namespace dem2d::audit {
 
 using study::Json;
-using study::json_number;
-using study::json_quote;
-using study::parse_json;
 using study::read_json_file;
 
 namespace fs = std::filesystem;

@@ -23,7 +23,6 @@ using study::Json;
 using study::json_number;
 using study::json_quote;
 using study::parse_json;
-using study::read_json_file;
 
 const Quantity* Baseline::find(const std::string& name) const {
   for (const auto& q : quantities)
