@@ -1,5 +1,6 @@
 // dem2d reproduce STUDY | all | --list  [--size smoke|full] [--jobs N] [--out DIR] [--reuse-sample]
-//                                      [--seeds K] [--rerun]
+//                                      [--seeds K] [--rerun] [--reading NAME] [--set KEY=VALUE ...]
+//                                      [--headline-only]
 // dem2d reproduce STUDY --plan [--ids] | --run ID | --assemble   (same --size, --seeds, --out)
 // Runs the thesis's studies end to end and writes each report (figures, data, summary.json,
 // report.md) to reports/<study>/ of the source tree, or to --out; then rewrites the index of
@@ -9,8 +10,10 @@
 // task, GNU parallel), then assembled (validation/study/ensemble.hpp).
 #include "cli/commands.hpp"
 #include "core/types.hpp"
+#include "scene/scene_patch.hpp"
 #include "validation/study/ensemble.hpp"
 #include "validation/study/progress.hpp"
+#include "validation/study/reading.hpp"
 #include "validation/study/run_plan.hpp"
 #include "validation/study/study.hpp"
 #include "validation/study/thesis_index.hpp"
@@ -20,6 +23,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 namespace dem2d::cli {
 
@@ -36,6 +40,9 @@ struct ReproduceArgs {
   int seeds = 1;
   bool plan = false, ids = false, assemble = false, rerun = false;
   std::string run;
+  std::string reading = "thesis";
+  std::vector<std::string> sets;
+  bool headline_only = false;
 };
 
 std::string study_names() {
@@ -77,6 +84,16 @@ void add_reproduce(CLI::App& app) {
   plan->excludes(run)->excludes(assemble);
   run->excludes(assemble);
   sub->add_flag("--rerun", a->rerun, "run again the runs whose outputs are complete (otherwise skipped)");
+  sub->add_option("--reading", a->reading,
+                  "the reading of the model (data/readings/NAME.toml: thesis, the parameters as written; calibrated; "
+                  "literal; or a path to a .toml file); a reading other than thesis writes to reports/NAME/STUDY")
+      ->capture_default_str();
+  sub->add_option("--set", a->sets,
+                  "a setting for every scene after the reading's, e.g. --set materials.sand.psi=0.2 (keys: "
+                  "docs/running.md); a study's own variations keep their values");
+  sub->add_flag("--headline-only", a->headline_only,
+                "run only what the study's headline numbers need (a calibration iterate): no readings, no rate or "
+                "time-step checks");
   sub->callback([a]() {
     if (a->list) {
       for (const auto& s : study::registry()) fmt::print("{:<14} {} (thesis {})\n", s.name, s.title, s.thesis);
@@ -99,13 +116,30 @@ void add_reproduce(CLI::App& app) {
       throw InputError("reproduce: --plan, --run and --assemble take one study, not all");
     if (a->size != "smoke" && a->size != "full")
       throw InputError(fmt::format("reproduce: --size {}; expected smoke or full", a->size));
+    // the reading and --set: parsed and checked once, installed for every scene of the runs
+    const study::Reading reading = study::load_reading(a->reading);
+    std::vector<std::string> settings = reading.settings;
+    settings.insert(settings.end(), a->sets.begin(), a->sets.end());
+    std::vector<SceneSetting> parsed;
+    for (const auto& s : settings) parsed.push_back(parse_scene_setting(s));
+    std::optional<ScenePatchScope> patch;
+    if (!parsed.empty()) patch.emplace(parsed);
     bool ok = true, missing = false;
-    const std::string key = step && a->plan ? "" : study::run_key();
+    // a run made at other settings, or with the headline runs only, is not this run
+    std::string key = step && a->plan ? "" : study::run_key();
+    if (!key.empty()) {
+      for (const auto& s : settings) key += " set " + s;
+      if (a->headline_only) key += " headline-only";
+    }
     for (const study::Study* s : todo) {
       study::Options o;
       o.size = a->size;
       o.jobs = a->jobs;
-      o.out = a->study != "all" && !a->out.empty() ? a->out : reports + "/" + s->name;
+      o.out = a->study != "all" && !a->out.empty() ? a->out
+                                                   : study::reading_report_folder(reports, reading.name, s->name);
+      o.reading = reading.name;
+      o.settings = settings;
+      o.headline_only = a->headline_only;
       o.reuse_sample = a->reuse_sample;
       o.progress = !a->quiet;
       const std::vector<study::RunSpec> plan = study::plan_runs(*s, a->size, a->seeds, o.out);
@@ -149,7 +183,7 @@ void add_reproduce(CLI::App& app) {
     }
     // The index reads every study's items.tsv under the reports folder; a single study run
     // into another folder leaves the repository's index alone.
-    if (a->study == "all" || a->out.empty()) {
+    if ((a->study == "all" || a->out.empty()) && !a->headline_only) {
       const int n = study::write_thesis_index(reports, std::string(DEM2D_SOURCE_DIR) + "/data/thesis_items.tsv");
       if (!a->quiet) fmt::print(stderr, "index of the thesis ({} rows): {}/README.md\n", n, reports);
     }

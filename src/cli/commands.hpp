@@ -14,5 +14,6 @@ void add_prepare(CLI::App& app);
 void add_plot(CLI::App& app);
 void add_reproduce(CLI::App& app);
 void add_audit(CLI::App& app);
+void add_calibrate(CLI::App& app);
 
 }  // namespace dem2d::cli

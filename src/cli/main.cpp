@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   dem2d::cli::add_plot(app);
   dem2d::cli::add_reproduce(app);
   dem2d::cli::add_audit(app);
+  dem2d::cli::add_calibrate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

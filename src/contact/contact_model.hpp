@@ -4,6 +4,7 @@
 #include "contact/normal_linear.hpp"
 #include "contact/rolling_none.hpp"
 #include "contact/rolling_shifted_normal.hpp"
+#include "contact/rolling_shifted_normal_literal.hpp"
 #include "contact/rolling_viscous.hpp"
 #include "contact/tangential_coulomb.hpp"
 #include "contact/tangential_stick_slip.hpp"

@@ -9,8 +9,10 @@ namespace dem2d {
 
 // Tangential laws: thesis Tables 3.1-3.3 (contact/tangential_*.hpp).
 enum class TangentialLawKind { none, coulomb, visco_plastic, visco_elastic, stick_slip };
-// Rolling resistance: none, viscous (thesis eq. 2.17), shifted normal (thesis eq. 4.5-4.6).
-enum class RollingLawKind { none, viscous, shifted_normal };
+// Rolling resistance: none, viscous (thesis eq. 2.17), shifted normal (thesis eq. 4.5-4.6) as
+// an elastic-plastic rolling spring capped at lambda Fn, and eq. 4.5 read literally
+// (-lambda Fn sign(w'), no history; a reading to measure, not a default).
+enum class RollingLawKind { none, viscous, shifted_normal, shifted_normal_literal };
 // The lever radius of the shifted-normal law for two grains (contact/rolling_shifted_normal.hpp).
 enum class RollingLeverKind { harmonic, own };
 
@@ -30,7 +32,8 @@ inline constexpr KindName<TangentialLawKind> tangential_law_names[] = {
 inline constexpr KindName<RollingLawKind> rolling_law_names[] = {
     {"none", RollingLawKind::none},
     {"viscous", RollingLawKind::viscous},
-    {"shifted_normal", RollingLawKind::shifted_normal}};
+    {"shifted_normal", RollingLawKind::shifted_normal},
+    {"shifted_normal_literal", RollingLawKind::shifted_normal_literal}};
 inline constexpr KindName<RollingLeverKind> rolling_lever_names[] = {
     {"harmonic", RollingLeverKind::harmonic},
     {"own", RollingLeverKind::own}};

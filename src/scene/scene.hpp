@@ -176,6 +176,11 @@ struct Scene {
   std::vector<ProbeSpec> probes;
   OutputSpec output;
   double max_overlap_fraction = 0.5;  // stop when an overlap exceeds this fraction of a radius
+  // Keys whose value is the scene's own deliberate variation (a study's psi = 0 reading, its
+  // halved time step), in the dotted form of scene_patch.hpp ("materials.sand.psi",
+  // "model.rolling_lever", "time_step.eps"): a patch installed for every scene (a reading,
+  // `audit --set`) leaves them at the scene's value, so a variation stays a variation.
+  std::vector<std::string> own_keys;
   // Every key=value pair as read (after --set), for the output file's attributes.
   std::map<std::string, std::string> flat_parameters;
 };

@@ -161,8 +161,17 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
     SceneSettingUse u;
     u.text = s.text;
     const auto& p = s.path;
-    bool matched = false, changed = false;
-    if (p[0] == "model") {
+    bool matched = false, changed = false, kept = false;
+    auto own = [&](const std::string& key) {
+      const bool o = std::find(sc.own_keys.begin(), sc.own_keys.end(), key) != sc.own_keys.end();
+      kept = kept || o;
+      return o;
+    };
+    if (p[0] == "model" && own("model." + p[1])) {
+      matched = true;
+    } else if (p[0] == "time_step" && (own("time_step.eps") || own("time_step.dt"))) {
+      matched = true;
+    } else if (p[0] == "model") {
       matched = true;
       if (p[1] == "tangential") changed = assign(sc.tangential, static_cast<TangentialLawKind>(s.kind));
       if (p[1] == "rolling") changed = assign(sc.rolling, static_cast<RollingLawKind>(s.kind));
@@ -172,6 +181,7 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
       for (auto& m : sc.materials) {
         if (p[1] != "*" && p[1] != m.name) continue;
         matched = true;
+        if (own("materials." + m.name + "." + p[2])) continue;
         if (p[2] == "density") changed |= assign(m.density, s.number);
         else changed |= assign(find_contact_param(p[2])->ref(m.contact), s.number);
       }
@@ -179,6 +189,7 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
       for (auto& w : sc.walls) {
         if (p[1] != "*" && p[1] != w.name) continue;
         matched = true;
+        if (own("walls." + w.name + "." + p[2])) continue;
         changed |= assign(find_contact_param(p[2])->ref(w.contact), s.number);
       }
     } else if (p[0] == "time_step") {
@@ -194,6 +205,7 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
     }
     u.matched = matched;
     u.changed = changed;
+    u.kept = kept;
     use.push_back(u);
   }
   return use;
@@ -205,7 +217,7 @@ ScenePatchScope::ScenePatchScope(std::vector<SceneSetting> settings) {
   if (in.active) throw std::logic_error("ScenePatchScope: a scope is already installed");
   in.settings = std::move(settings);
   in.use.clear();
-  for (const auto& s : in.settings) in.use.push_back({s.text, 0, 0});
+  for (const auto& s : in.settings) in.use.push_back({s.text, 0, 0, 0});
   in.active = true;
 }
 
@@ -226,7 +238,7 @@ std::vector<SceneSettingUse> ScenePatchScope::usage() {
 void ScenePatchScope::reset_usage() {
   auto& in = installed();
   std::lock_guard<std::mutex> lock(in.m);
-  for (auto& u : in.use) u.matched = u.changed = 0;
+  for (auto& u : in.use) u.matched = u.changed = u.kept = 0;
 }
 
 void apply_installed_scene_patch(Scene& s) {
@@ -237,6 +249,7 @@ void apply_installed_scene_patch(Scene& s) {
   for (std::size_t k = 0; k < use.size(); ++k) {
     in.use[k].matched += use[k].matched;
     in.use[k].changed += use[k].changed;
+    in.use[k].kept += use[k].kept;
   }
 }
 

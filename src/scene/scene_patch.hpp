@@ -12,7 +12,9 @@
 //   walls.NAME.<contact key>
 //   time_step.eps, time_step.dt
 // The patch sets the scene's starting values; a stage that sets the same key later (a
-// stage's `set`) still sets its own value when it starts.
+// stage's `set`) still sets its own value when it starts. A key the scene lists in its
+// own_keys (a study's deliberate variation) keeps the scene's value: the order is the thesis's
+// parameters, then the patch, then the study's own variations (docs/running.md).
 #pragma once
 #include "scene/scene.hpp"
 
@@ -39,6 +41,7 @@ struct SceneSettingUse {
   std::string text;
   long matched = 0;  // scenes with the material / wall named (always, for model.* and time_step.*)
   long changed = 0;  // scenes in which a value differed before the setting
+  long kept = 0;     // scenes that kept their own value of the key (Scene::own_keys)
 };
 
 // Applies the settings to one scene, in order; returns, per setting, whether it matched and

@@ -16,6 +16,10 @@ void with_rolling(RollingLawKind r, RollingLeverKind lever, F&& f) {
       if (lever == RollingLeverKind::own) f(ContactModel<Clip, T, RollingShiftedNormal<LeverOwn>>{});
       else f(ContactModel<Clip, T, RollingShiftedNormal<LeverHarmonic>>{});
       return;
+    case RollingLawKind::shifted_normal_literal:
+      if (lever == RollingLeverKind::own) f(ContactModel<Clip, T, RollingShiftedNormalLiteral<LeverOwn>>{});
+      else f(ContactModel<Clip, T, RollingShiftedNormalLiteral<LeverHarmonic>>{});
+      return;
   }
 }
 template <bool Clip, class F>

@@ -226,4 +226,49 @@ BOOST_AUTO_TEST_CASE(viscous_rolling_is_proportional_to_the_rolling_velocity) {
   BOOST_TEST(RollingViscous::torque(c, k, 0.0, h).mi == 0.0);  // no load, no torque
 }
 
+// Eq. 4.5 read literally (contact/rolling_shifted_normal_literal.hpp): M_i = -lambda Fn sign(w'),
+// M_j = +lambda Fn sign(w'), exactly, at any spin and time step, with no memory; zero at
+// w' = 0 and on an unloaded contact. Tolerance 1e-12 relative: the same arithmetic as eq. 4.6.
+BOOST_AUTO_TEST_CASE(shifted_normal_literal_torque_is_minus_lambda_fn_sign_of_spin) {
+  const ContactParams c = thesis_contact();
+  using Harm = RollingShiftedNormalLiteral<LeverHarmonic>;
+  using Own = RollingShiftedNormalLiteral<LeverOwn>;
+  struct Pair { double ri, rj, delta; };
+  const Pair pairs[] = {{0.5e-3, 0.5e-3, 1e-6}, {0.5e-3, 1.0e-3, 4e-6}, {1.0e-3, 0.0, 8e-6}};
+  for (const Pair& pr : pairs)
+    for (double dt : {1e-7, 1e-5})
+      for (double spin : {1e-12, 1e-3, 1e3, -1e-12, -1e3, 0.0}) {
+        const double fn = 1.2e7 * pr.delta;
+        const auto k = rolling_kin(pr.ri, pr.rj, pr.delta, spin, dt);
+        const double s = spin > 0 ? 1.0 : spin < 0 ? -1.0 : 0.0;
+        const double cap = shifted_normal_lever(0.5, k.r_lever, pr.delta) * fn;
+        const double cap_i = shifted_normal_lever(0.5, pr.ri, pr.delta) * fn;
+        const double cap_j = pr.rj > 0 ? shifted_normal_lever(0.5, pr.rj, pr.delta) * fn : 0.0;
+        BOOST_TEST(cap > 0.0);
+        NoHistory none;
+        // the first step already carries the full torque: no spring to load
+        const RollingTorque mh = Harm::torque(c, k, fn, none);
+        const RollingTorque mo = Own::torque(c, k, fn, none);
+        BOOST_TEST(mh.mi == -s * cap, boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(mh.mj == s * cap, boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(mo.mi == -s * cap_i, boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(mo.mj == s * cap_j, boost::test_tools::tolerance(1e-12));
+        if (s == 0.0) {
+          BOOST_TEST(mh.mi == 0.0);
+          BOOST_TEST(mh.mj == 0.0);
+        }
+        // unloaded: no torque whatever the spin
+        const RollingTorque m0 = Harm::torque(c, k, 0.0, none);
+        BOOST_TEST(m0.mi == 0.0);
+        BOOST_TEST(m0.mj == 0.0);
+      }
+  // a reversal of the spin reverses the torque at once (no elastic range, unlike the spring)
+  const auto kp = rolling_kin(0.5e-3, 0.5e-3, 1e-6, 1e-3, 1e-7);
+  const auto km = rolling_kin(0.5e-3, 0.5e-3, 1e-6, -1e-3, 1e-7);
+  NoHistory none;
+  const double a = Harm::torque(c, kp, 12.0, none).mi, b = Harm::torque(c, km, 12.0, none).mi;
+  BOOST_TEST(a < 0.0);
+  BOOST_TEST(b == -a);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -111,6 +111,7 @@ BOOST_AUTO_TEST_CASE(lanes_give_the_same_bits_as_one_contact) {
   check_model<ContactModel<true, TangentialViscoElastic, RollingNone>>("visco_elastic");
   check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormal<LeverHarmonic>>>("stick_slip + shifted_normal");
   check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormal<LeverOwn>>>("stick_slip + shifted_normal, own lever");
+  check_model<ContactModel<true, TangentialStickSlip, RollingShiftedNormalLiteral<LeverHarmonic>>>("stick_slip + shifted_normal_literal");
   check_model<ContactModel<true, TangentialViscoPlastic, RollingViscous>>("visco_plastic + viscous");
   check_model<ContactModel<true, TangentialCoulomb, RollingNone>>("coulomb");
   check_model<ContactModel<false, TangentialViscoElastic, RollingNone>>("visco_elastic, unclipped normal");

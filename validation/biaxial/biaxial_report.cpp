@@ -38,6 +38,7 @@ std::string role_label(const std::string& role) {
   if (role == "eps_check") return "time-step check";
   if (role == "psi_0") return "R0: psi = 0, no rolling resistance";
   if (role == "psi_1") return "psi = 1";
+  if (role == "literal") return "eq. 4.5 literal: -lambda Fn sign(w'), no history";
   if (role == "lever_own") return "R1b: each grain's own radius as the lever";
   if (role == "rough_platens") return "rough platens";
   if (role == "sens_no_stick_slip") return "sensitivity: mu_k = mu_s";
@@ -182,7 +183,9 @@ study::Text write_report_md(const StudyResult& R, double wall_s, const std::map<
       if (std::abs(R.summaries[k].sigma3_target - 100e3) < 1) { mid = &R.tests[k]; mids = &R.summaries[k]; }
     }
   const TestResult& t0 = R.tests.front();
-  const ContactParams& gc = t0.spec.grain_contact;
+  // the grain contact as run: a reading or --set may have changed the spec's psi
+  ContactParams gc = t0.spec.grain_contact;
+  gc.rolling.psi = t0.ran_psi;
   const ContactParams& wc = t0.spec.wall_contact;
   const double m_min = rc.density * pi * std::pow(0.5 * rc.dmin, 2);
 
@@ -378,7 +381,7 @@ study::Text write_report_md(const StudyResult& R, double wall_s, const std::map<
     std::vector<const TestSummary*> sens;
     for (const auto& s : R.summaries) {
       if (s.role == "psi_0" || s.role == "psi_1" || s.role == "lever_own" || s.role == "rough_platens" ||
-          s.role == "sens_no_stick_slip")
+          s.role == "sens_no_stick_slip" || s.role == "literal")
         sens.push_back(&s);
       if (s.role == "main" && s.name == "s3_100kPa") ref = &s;
     }
@@ -407,6 +410,19 @@ study::Text write_report_md(const StudyResult& R, double wall_s, const std::map<
                        100 * s->roll_cap_peak, 100 * s->eps_v_end);
       }
       fmt::format_to(o, "\n");
+      for (std::size_t k = 0; k < R.summaries.size(); ++k)
+        if (R.summaries[k].role == "literal")
+          fmt::format_to(o,
+                         "The literal row runs eq. 4.5 as written (contact/rolling_shifted_normal_literal.hpp): its "
+                         "consolidation ends when the unbalanced force ratio is below {} (it was {:.3g}; the law's "
+                         "torques flip sign from step to step and never let it reach the {} of the other rows). At "
+                         "the peak the median |M| / (lambda Fn) is {:.2f}: the torque is at its cap, but its sign "
+                         "follows the spin of the step, so it adds {:+.2f} deg to R0 (no rolling resistance) where "
+                         "the spring adds {:+.2f} deg.\n\n",
+                         R.tests[k].consolidation.unbalanced_tolerance, R.tests[k].consolidation.unbalanced,
+                         R.tests[k].spec.unbalanced_tolerance, R.summaries[k].roll_mob_peak,
+                         R.summaries[k].phi_mob_peak - mval(R, "psi_0_phi_mob_peak"),
+                         ref->phi_mob_peak - mval(R, "psi_0_phi_mob_peak"));
     }
   }
   // contact mobilisation
@@ -537,10 +553,14 @@ study::Text write_report_md(const StudyResult& R, double wall_s, const std::map<
     fmt::format_to(o,
                    "**Against the thesis, reading by reading** (mobilised friction at the 100 kPa peak; thesis "
                    "{:.2f} deg): {}. The closest is {}, {:.1f} deg away; none of the readings the thesis leaves "
-                   "open reaches it, and the thesis's value lies between R0 (no rolling resistance) and R1. With "
-                   "a rolling resistance that acts, psi = 0.5 makes our sample stronger than the thesis's; psi is "
-                   "a parameter the thesis gives, so we do not tune it.\n\n",
-                   th_mob, rows, best, best_d);
+                   "open reaches it, and the thesis's value lies between R0 (no rolling resistance) and R1. {}\n\n",
+                   th_mob, rows, best, best_d,
+                   R.options.settings.empty()
+                       ? "With a rolling resistance that acts, psi = 0.5 makes our sample stronger than the thesis's; "
+                         "psi is a parameter the thesis gives, so this reading does not tune it (the calibrated "
+                         "reading does, in the open: reports/calibration/)."
+                       : "This run is at the reading " + R.options.reading_label() +
+                             ", not the thesis's parameters as written.");
   }
   {
     const auto ph = lo_hi([](const TestSummary& s) { return s.phi_mob_peak; });

@@ -74,6 +74,7 @@ TestSummary summarise(const TestResult& t, const std::string& role, double resid
   s.name = t.spec.name;
   s.role = role;
   s.sigma3_target = t.spec.sigma3;
+  s.ran_psi = t.ran_psi;
   const auto& rows = t.rows;
   if (rows.empty()) throw InputError(fmt::format("biaxial test '{}': no rows recorded", t.spec.name));
   // peak: the row of largest q (each row is the mean over record_every of strain)
@@ -240,7 +241,7 @@ std::vector<Check> evaluate_checks(const StudyResult& r) {
                     ref->phi_mob_peak >= nr->phi_mob_peak + 1.0,
                     fmt::format("100 kPa: phi_mob at the peak {:.2f} deg with psi = {}, {:.2f} deg with psi = 0 (need "
                                 "at least 1 deg more with rolling resistance)",
-                                ref->phi_mob_peak, table_3_3_contact().rolling.psi, nr->phi_mob_peak)});
+                                ref->phi_mob_peak, ref->ran_psi, nr->phi_mob_peak)});
     }
   }
   cs.push_back({"phi_peak_in_range", r.peak.phi_deg >= phi_lo && r.peak.phi_deg <= phi_hi,
@@ -323,7 +324,7 @@ std::vector<Metric> make_metrics(const StudyResult& r) {
       m.push_back({p + "eps_v_end_diff", 100 * (c.eps_v_end - ref->eps_v_end), nan_v, "% (strain)", c.name});
     }
   }
-  for (const char* role : {"psi_0", "psi_1", "lever_own", "rough_platens", "sens_no_stick_slip"})
+  for (const char* role : {"psi_0", "psi_1", "lever_own", "rough_platens", "sens_no_stick_slip", "literal"})
     for (const auto& c : r.summaries) {
       if (c.role != role) continue;
       const bool small = std::string(role) == "sens_no_stick_slip";
@@ -392,7 +393,7 @@ study::Report run(const Options& opt) {
   }
   const bool full = opt.size == "full";
   const Plan smoke_plan = plan_for("smoke");
-  if (full) {
+  if (full && !opt.headline_only) {
     study::SampleUse u = study::prepared_sample(smoke_plan.recipe, opt.out + "/sample_eps_check.h5", opt, "biaxial");
     R.smoke_sample = std::move(u.sample);
     R.smoke_prep_wall_s = u.wall_s;
@@ -401,6 +402,8 @@ study::Report run(const Options& opt) {
 
   std::vector<Job> jobs;
   for (double s3 : thesis::sigma3) jobs.push_back({&R.sample, base_spec(opt.size, s3), "main", s3 / 1e5});
+  // A calibration iterate needs the three main tests only (phi_peak, phi_c, the sigma_1 peaks).
+  if (!opt.headline_only) {
   {
     TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.strain_rate *= rate_check_factor;
@@ -413,16 +416,19 @@ study::Report run(const Options& opt) {
   {
     TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.eps *= eps_check_factor;
+    s.own_keys = {"time_step.eps"};
     jobs.push_back({&R.sample, s, "eps_check", 1.0 / eps_check_factor});
   }
   for (double psi : {0.0, 1.0}) {
     TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.grain_contact.rolling.psi = psi;
+    s.own_keys = {"materials.sand.psi"};
     jobs.push_back({&R.sample, s, psi == 0.0 ? "psi_0" : "psi_1", 1.0});
   }
   {
     TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
     s.lever = RollingLeverKind::own;
+    s.own_keys = {"model.rolling_lever"};
     jobs.push_back({&R.sample, s, "lever_own", 1.0});
     TestSpec u = base_spec(opt.size, thesis_sigma3[1]);
     u.rough_platens = true;
@@ -436,7 +442,17 @@ study::Report run(const Options& opt) {
     if (full) jobs.push_back({small_sample, base_spec(full ? std::string("smoke") : opt.size, thesis_sigma3[1]), "small_ref", small});
     TestSpec u = base_spec(full ? std::string("smoke") : opt.size, thesis_sigma3[1]);
     u.grain_contact.tangential.mu_k = u.grain_contact.tangential.mu_s;
+    u.own_keys = {"materials.sand.mu_k"};
     jobs.push_back({small_sample, u, "sens_no_stick_slip", small});
+  }
+  // Eq. 4.5 read literally (M = -lambda Fn sign(w'), no history) at this reading's psi: the
+  // consolidation ends at the looser criterion the law needs (TestSpec::unbalanced_tolerance).
+  {
+    TestSpec s = base_spec(opt.size, thesis_sigma3[1]);
+    s.rolling = RollingLawKind::shifted_normal_literal;
+    s.own_keys = {"model.rolling"};
+    jobs.push_back({&R.sample, s, "literal", 1.0});
+  }
   }
   // Peak and end pictures come with every test; the end state of the middle test is the
   // Fig. 3.18 picture.

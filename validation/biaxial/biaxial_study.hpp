@@ -34,6 +34,7 @@ using study::Options;
 struct TestSummary {
   std::string name, role;        // role: "main", "rate_check", "eps_check"
   double sigma3_target = 0;      // [Pa]
+  double ran_psi = 0;            // psi as run (after a reading or --set)
   double q_peak = 0, eps_a_peak = 0, sigma1_peak = 0, sigma3_peak = 0, phi_mob_peak = 0;
   // residual state: means over the last residual_window of axial strain
   double window_from = 0, window_to = 0;

@@ -151,8 +151,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   // --- scene: the prepared grains, Table 3.3 friction, four servo walls at sigma_3
   // Table 3.3 with g = 0, stick-slip and shifted-normal rolling resistance
   Scene s = single_group_scene({"(biaxial " + spec.name + ")", "biaxial compression " + spec.name, "sand", rc.density,
-                                spec.grain_contact, TangentialLawKind::stick_slip, RollingLawKind::shifted_normal,
-                                spec.lever},
+                                spec.grain_contact, TangentialLawKind::stick_slip, spec.rolling, spec.lever},
                                smp.grains);
   const BoxGeom b0 = box_of(smp.walls);
   // Lateral walls reach 3 dmax past the platens (which only move inwards); the platens reach
@@ -168,11 +167,18 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   s.walls.push_back(servo_wall(wall_top, {b0.xl - ew, b0.yt}, {b0.xr + ew, b0.yt}, spec, cap_cap));
   s.time_step.eps = spec.eps;
   s.max_overlap_fraction = 0.5;
+  s.own_keys = spec.own_keys;
 
   s.stages = {StageSpec{"consolidation", {}, {}}, StageSpec{"shearing", {}, {}}};  // both end by their hooks
   Simulation sim = study::in_memory_simulation(std::move(s));
   World& w = sim.world();
   res.dt = w.dt;
+  // The diagnostics divide by the caps of the parameters that ran (after any reading or
+  // --set), not by the spec's: one material, so pair 0 is grain on grain.
+  const double ran_psi = w.pair_params[0].rolling.psi;
+  const double ran_mu_s = w.pair_params[0].tangential.mu_s;
+  res.ran_psi = ran_psi;
+  res.ran_rolling = w.rolling;
   res.dt_critical = sim.build_report().time_step.dt_critical;
   // Servo gain that stays stable with the contact dashpots (sample::servo_gain).
   const double alpha = sample::servo_gain(spec.wall_contact, w.dt);
@@ -190,7 +196,10 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   // --- 1. consolidation to sigma_3 with friction on (the sample was compressed with mu = 0)
   sample::EquilibriumCriterion crit;
   crit.stress_tolerance = spec.stress_tolerance;
-  crit.unbalanced_tolerance = spec.unbalanced_tolerance;
+  crit.unbalanced_tolerance = w.rolling == RollingLawKind::shifted_normal_literal
+                                  ? std::max(spec.unbalanced_tolerance, literal_unbalanced_tolerance)
+                                  : spec.unbalanced_tolerance;
+  res.consolidation.unbalanced_tolerance = crit.unbalanced_tolerance;
   crit.check_every = check_every;
   crit.max_time = spec.max_consolidation_time;
   crit.max_time_key = "max_consolidation_time";
@@ -300,17 +309,17 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
         const double ri = ww.g.r[std::size_t(c.i)], rj = ww.g.r[std::size_t(c.j)];
         const double rh = 2.0 * ri * rj / (ri + rj);  // the lever radius of eq. 4.6 (contact law)
         ov += c.delta / rh;
-        lev += shifted_normal_lever(spec.grain_contact.rolling.psi, rh, c.delta) / rh;
+        lev += shifted_normal_lever(ran_psi, rh, c.delta) / rh;
       }
     {
-      const std::vector<double> mob = rolling_mobilisation(ww, cs, spec.grain_contact.rolling.psi);
+      const std::vector<double> mob = rolling_mobilisation(ww, cs, ran_psi);
       std::size_t at = 0;
       for (double m : mob) at += m >= 0.999;
       r.rolling_mob_median = median_of(mob);
       r.rolling_at_cap = mob.empty() ? 0.0 : double(at) / double(mob.size());
       std::vector<double> fr;
       for (const auto& c : cs)
-        if (!c.is_wall() && c.fn > 0) fr.push_back(std::fabs(c.ft) / (spec.grain_contact.tangential.mu_s * c.fn));
+        if (!c.is_wall() && c.fn > 0) fr.push_back(std::fabs(c.ft) / (ran_mu_s * c.fn));
       r.friction_mob_median = median_of(fr);
     }
     r.overlap_ratio = nc ? ov / double(nc) : 0.0;

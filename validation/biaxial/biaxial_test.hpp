@@ -49,11 +49,18 @@ struct TestSpec {
   ContactParams wall_contact = smooth_wall_contact();
   // The lever radius of eq. 4.6 for two grains (contact/rolling_shifted_normal.hpp).
   RollingLeverKind lever = RollingLeverKind::harmonic;
+  // The rolling law: the elastic-plastic spring capped at lambda Fn (the headline), or eq. 4.5
+  // read literally (a reading; contact/rolling_shifted_normal_literal.hpp).
+  RollingLawKind rolling = RollingLawKind::shifted_normal;
   // Rough platens: the top and bottom walls get the grains' friction (mu_s, mu_k, ks, nu_s);
   // the lateral walls stay smooth. A sensitivity row; the headline uses smooth platens.
   bool rough_platens = false;
   // Consolidation to sigma_3 (friction on): every wall within stress_tolerance of sigma_3 and
   // the unbalanced force ratio below unbalanced_tolerance, within max_consolidation_time.
+  // With the literal rolling law (as run, after a reading or --set) the unbalanced force never
+  // falls to 1e-3: the torques flip between +-lambda Fn every step and keep the grains'
+  // moments unbalanced (0.0105 after 3 s simulated on the smoke sample). Its consolidation
+  // ends at literal_unbalanced_tolerance instead, and the report says so.
   double stress_tolerance = 0.01, unbalanced_tolerance = 1e-3;
   double max_consolidation_time = 3.0;  // [s] simulated
   // Speed cap of the servo walls during the consolidation, from an inertial number (the
@@ -62,6 +69,9 @@ struct TestSpec {
   // Keep a copy of the grains every this much axial strain (0: none; peak and end are kept
   // anyway).
   double snapshot_every = 0.0;
+  // Keys of this test's deliberate variation (Scene::own_keys): a reading or --set applied to
+  // every scene leaves them at this spec's value.
+  std::vector<std::string> own_keys;
 };
 
 // One recorded row. Stresses are compression positive [Pa]; the wall stresses are the mean
@@ -101,7 +111,11 @@ struct Snapshot {
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
 };
 
+// The unbalanced-force criterion of a consolidation with the literal rolling law (TestSpec).
+inline constexpr double literal_unbalanced_tolerance = 0.03;
+
 struct Consolidation {
+  double unbalanced_tolerance = 0;  // the criterion it ended by
   double sim_time = 0;          // [s]
   long long steps = 0;
   double unbalanced = 0;
@@ -121,6 +135,8 @@ struct TestResult {
   std::vector<Snapshot> extra;    // every snapshot_every
   long long shear_steps = 0;
   double wall_s = 0;              // consolidation and shearing
+  double ran_psi = 0;             // psi of the grain contacts as run (after a reading or --set)
+  RollingLawKind ran_rolling = RollingLawKind::shifted_normal;  // the rolling law as run
 };
 
 // Progress: called about every 5 s of wall time with a one-line status.

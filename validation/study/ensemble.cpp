@@ -168,6 +168,8 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     if (!js) throw InputError(fmt::format("cannot write '{}'", out + "/summary.json"));
     js << "{\"study\": " << jstr(study.name) << ", \"size\": " << jstr(r0.size) << ", \"grains\": " << grains
        << ", \"wall_s\": " << jnum(wall) << ", \"threads\": " << r0.threads << ", \"commit\": " << jstr(commit)
+       << ", \"reading\": " << jstr(r0.reading) << ", \"settings\": " << jlist(r0.settings)
+       << ", \"headline_only\": " << (r0.headline_only ? "true" : "false")
        << ",\n \"seeds\": " << plan.size() << ", \"samples\": " << n << ", \"runs\": " << jlist(a.present)
        << ", \"missing\": " << jlist(a.missing) << ",\n \"metrics\": [\n";
     for (std::size_t k = 0; k < ms.size(); ++k) {
@@ -223,6 +225,14 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     fmt::format_to(o, "{}[{}]({}/report.md)", k ? ", " : "", rel, rel);
   }
   fmt::format_to(o, ".\n\n");
+  if (!r0.settings.empty() || r0.reading != "thesis") {
+    std::string s;
+    for (const auto& x : r0.settings) s += (s.empty() ? "`" : ", `") + x + "`";
+    fmt::format_to(o, "**Reading: {}**{}{}; the study's own variations keep their values.\n\n", r0.reading,
+                   s.empty() ? "" : ": every scene with ", s);
+  }
+  if (r0.headline_only)
+    fmt::format_to(o, "**Headline runs only** (a calibration iterate): the readings and checks were not run.\n\n");
   if (!a.missing.empty()) {
     fmt::format_to(o, "**Missing runs** (not complete when this was assembled; the numbers below leave them out): ");
     for (std::size_t k = 0; k < a.missing.size(); ++k) fmt::format_to(o, "{}`{}`", k ? ", " : "", a.missing[k]);

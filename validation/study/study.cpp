@@ -12,6 +12,12 @@
 
 namespace dem2d::study {
 
+std::string Options::reading_label() const {
+  std::string s;
+  for (const auto& x : settings) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? reading : fmt::format("{} ({})", reading, s);
+}
+
 const Study* find_study(const std::string& name) {
   for (const auto& s : registry())
     if (s.name == name) return &s;
@@ -32,6 +38,9 @@ Report run_study(const Study& s, const Options& o) {
   r.size = o.size;
   r.commit = commit;
   r.threads = o.jobs;
+  r.reading = o.reading;
+  r.settings = o.settings;
+  r.headline_only = o.headline_only;
   if (s.draw) s.draw(o, r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_summary_json(r, o.out + "/summary.json");

@@ -25,6 +25,17 @@ struct Options {
   // Sample seed of every sample the study prepares (sample_cache.hpp): 0 keeps each recipe's
   // own seed (a plain run); k > 0 is the k-th sample of an ensemble (run_plan.hpp).
   unsigned long seed = 0;
+  // The reading the study runs at (data/readings/NAME.toml, validation/study/reading.hpp):
+  // "thesis" (the thesis's parameters as written, no settings) by default. settings: the
+  // reading's key=value pairs and any --set after them, installed for every scene the study
+  // builds (scene/scene_patch.hpp); a study's own variations keep their values.
+  std::string reading = "thesis";
+  std::vector<std::string> settings;
+  // Run only what the study's headline numbers need (a calibration's iterate): the readings
+  // and rate and time-step checks are left out, and the report says so.
+  bool headline_only = false;
+  // "thesis", or "calibrated (materials.sand.psi=0.17)": for the words of a report.
+  std::string reading_label() const;
 };
 
 // One number of the study (summary.json "metrics", the tables of report.md). thesis: NaN
@@ -74,6 +85,9 @@ struct Text {
 
 struct Report {
   std::string study, size, commit;
+  std::string reading = "thesis";     // Options::reading
+  std::vector<std::string> settings;  // Options::settings, as applied
+  bool headline_only = false;
   std::size_t grains = 0;   // the largest sample of the study
   double wall_s = 0;        // the whole study, preparation included
   int threads = 1;          // --jobs

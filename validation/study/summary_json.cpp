@@ -31,6 +31,12 @@ Report from_json(const Json& doc, const std::string& source) {
   r.study = str(doc, "study");
   r.size = str(doc, "size");
   r.commit = str(doc, "commit");
+  // reading, settings, headline_only: absent from summaries written before readings existed
+  if (const Json* v = doc.get("reading"); v && v->type == T::string) r.reading = v->s;
+  if (const Json* v = doc.get("settings"); v && v->type == T::array)
+    for (const Json& x : v->items)
+      if (x.type == T::string) r.settings.push_back(x.s);
+  if (const Json* v = doc.get("headline_only"); v && v->type == T::boolean) r.headline_only = v->b;
   r.grains = std::size_t(number(doc, "grains", source));
   r.wall_s = number(doc, "wall_s", source, true);
   r.threads = int(number(doc, "threads", source));

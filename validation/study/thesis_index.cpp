@@ -66,28 +66,51 @@ std::string number_cell(const std::string& json_number) {
 
 int write_thesis_index(const std::string& reports_dir, const std::string& items_file) {
   const std::vector<ThesisItem> items = read_thesis_items(items_file);
-  std::map<std::string, std::map<std::string, OurRow>> ours;  // study -> id -> row
+  // the thesis reading in reports/<study>, the calibrated one (when run) in
+  // reports/calibrated/<study> (reading.hpp)
+  std::map<std::string, std::map<std::string, OurRow>> ours, cal;  // study -> id -> row
   for (const auto& i : items)
-    if (!ours.count(i.study)) ours[i.study] = read_our_rows(reports_dir + "/" + i.study + "/items.tsv");
+    if (!ours.count(i.study)) {
+      ours[i.study] = read_our_rows(reports_dir + "/" + i.study + "/items.tsv");
+      cal[i.study] = read_our_rows(reports_dir + "/calibrated/" + i.study + "/items.tsv");
+    }
+  bool any_cal = false;
+  for (const auto& [s, m] : cal) any_cal = any_cal || !m.empty();
   int reproduced = 0, differs = 0, drawn = 0, not_yet = 0;
+  int c_reproduced = 0, c_differs = 0, c_drawn = 0, c_not_yet = 0;
   fmt::memory_buffer b;
   auto o = std::back_inserter(b);
   std::string rows;
+  auto status_cell = [](const OurRow& r) { return r.status + (r.note.empty() ? "" : ": " + r.note); };
   for (const auto& i : items) {
     const auto& st = ours[i.study];
     const auto it = st.find(i.id);
+    const auto& ct = cal[i.study];
+    const auto ic = ct.find(i.id);
+    std::string cal_cells;
+    if (any_cal) {
+      if (ic == ct.end()) {
+        ++c_not_yet;
+        cal_cells = " - | not yet |";
+      } else {
+        const OurRow& c = ic->second;
+        (c.status == "reproduced" ? c_reproduced : c.status == "drawn" ? c_drawn : c_differs) += 1;
+        cal_cells = fmt::format(" [{}](calibrated/{}/{}) | {} |", number_cell(c.value), i.study, c.file,
+                                status_cell(c));
+      }
+    }
     if (it == st.end()) {
       ++not_yet;
-      rows += fmt::format("| {} | {} | {} | - | - | - | - | not yet |\n", i.id, i.what, i.study);
+      rows += fmt::format("| {} | {} | {} | - | - | - | - | not yet |{}\n", i.id, i.what, i.study, cal_cells);
       continue;
     }
     const OurRow& r = it->second;
     (r.status == "reproduced" ? reproduced : r.status == "drawn" ? drawn : differs) += 1;
     const std::string key = r.metric.empty() ? "-" : fmt::format("{} [{}]", r.metric, r.unit);
-    rows += fmt::format("| {} | {} | [{}]({}/{}) | {} | {} | {} | {} ({}) | {}{} |\n", i.id, i.what, r.file, i.study,
-                        r.file, key, number_cell(r.value), number_cell(r.thesis),
-                        r.wall_s == "null" ? "-" : format_duration(std::stod(r.wall_s)), r.size, r.status,
-                        r.note.empty() ? "" : ": " + r.note);
+    rows += fmt::format("| {} | {} | [{}]({}/{}) | {} | {} | {} | {} ({}) | {} |{}\n", i.id, i.what, r.file, i.study,
+                        r.file, key, number_cell(r.thesis), number_cell(r.value),
+                        r.wall_s == "null" ? "-" : format_duration(std::stod(r.wall_s)), r.size, status_cell(r),
+                        cal_cells);
   }
   fmt::format_to(o,
                  "# The thesis, figure by figure\n\n"
@@ -98,12 +121,22 @@ int write_thesis_index(const std::string& reports_dir, const std::string& items_
                  "number, or its shape checks pass), **differs** (with the difference), **drawn** (a picture with no "
                  "number to compare: set it beside the thesis's), or **not yet** (no study writes it yet). Each study's own report.md, in its folder, has the set-up, "
                  "every number, the checks and the discussion.\n\n"
-                 "Regenerate: `dem2d reproduce all --size full --jobs 2` (every study), or `dem2d reproduce STUDY` "
+                 "Two readings of the thesis's model (data/readings/): **thesis**, its parameters as written "
+                 "(reports/STUDY/), and **calibrated**, the same model with the one parameter psi of eq. 4.6 set so "
+                 "that the biaxial phi_peak is the thesis's (reports/calibrated/STUDY/; how: "
+                 "[calibration/report.md](calibration/report.md)). The thesis's own conclusions, tested at both: "
+                 "[conclusions.md](conclusions.md).\n\n"
+                 "Regenerate: `dem2d reproduce all --size full --jobs 2` (every study at the thesis reading), "
+                 "`dem2d reproduce all --size full --jobs 2 --reading calibrated`, or `dem2d reproduce STUDY` "
                  "for one; this page is rewritten after each.\n\n"
-                 "**{} rows: {} reproduced, {} differ, {} drawn, {} not yet.**\n\n"
-                 "| thesis | what | ours | key number | ours | thesis | run time (size) | status |\n"
-                 "|---|---|---|---|---|---|---|---|\n{}\n",
-                 items.size(), reproduced, differs, drawn, not_yet, rows);
+                 "**{} rows at the thesis reading: {} reproduced, {} differ, {} drawn, {} not yet.**{}\n\n"
+                 "| thesis | what | ours | key number | thesis | ours, thesis reading | run time (size) | status |{}\n"
+                 "|---|---|---|---|---|---|---|---|{}\n{}\n",
+                 items.size(), reproduced, differs, drawn, not_yet,
+                 any_cal ? fmt::format(" **At the calibrated reading: {} reproduced, {} differ, {} drawn, {} not yet.**",
+                                       c_reproduced, c_differs, c_drawn, c_not_yet)
+                         : std::string(),
+                 any_cal ? " ours, calibrated | status, calibrated |" : "", any_cal ? "---|---|" : "", rows);
   std::filesystem::create_directories(reports_dir);
   const std::string path = reports_dir + "/README.md";
   std::ofstream f(path);
