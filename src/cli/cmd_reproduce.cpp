@@ -16,6 +16,7 @@
 #include "validation/study/reading.hpp"
 #include "validation/study/run_plan.hpp"
 #include "validation/study/study.hpp"
+#include "validation/conclusions/thesis_conclusions.hpp"
 #include "validation/study/thesis_index.hpp"
 
 #include <CLI/CLI.hpp>
@@ -186,6 +187,8 @@ void add_reproduce(CLI::App& app) {
     if ((a->study == "all" || a->out.empty()) && !a->headline_only) {
       const int n = study::write_thesis_index(reports, std::string(DEM2D_SOURCE_DIR) + "/data/thesis_items.tsv");
       if (!a->quiet) fmt::print(stderr, "index of the thesis ({} rows): {}/README.md\n", n, reports);
+      const int nc = conclusions::write_conclusions(reports);
+      if (!a->quiet) fmt::print(stderr, "the thesis's conclusions at each reading ({}): {}/conclusions.md\n", nc, reports);
     }
     // smoke: a failed asserted check is a failed run (CI); a missing run fails an assembly
     if ((!ok && a->size == "smoke") || missing) std::exit(1);

@@ -2,6 +2,7 @@
 // baseline file (every field read back as written, bits included; malformed files refused),
 // the bands from a study's checks, the scene settings of --set, and the figure curves.
 #include "test_support.hpp"
+#include "validation/study/reading.hpp"
 #include <boost/test/unit_test.hpp>
 
 #include "scene/scene_patch.hpp"
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <cstring>
 #include <ostream>
 #include <limits>
@@ -410,6 +412,71 @@ BOOST_AUTO_TEST_CASE(installed_settings_reach_scenes_only_inside_the_scope) {
   Scene t = two_material_scene();
   apply_installed_scene_patch(t);
   BOOST_TEST((t.rolling == RollingLawKind::shifted_normal));
+}
+
+// A scene's own deliberate variations (Scene::own_keys) keep their values under a patch for
+// every scene: a psi = 0 reading stays psi = 0 when a reading sets psi = 0.17 everywhere, and
+// the other keys of the same scene still take the patch.
+BOOST_AUTO_TEST_CASE(a_scene_keeps_its_own_keys_under_a_patch) {
+  Scene s = two_material_scene();
+  s.materials[0].contact.rolling.psi = 0.0;  // the study's psi = 0 reading
+  s.time_step.eps = 0.05;                    // and its halved time step
+  s.own_keys = {"materials.sand.psi", "time_step.eps", "model.rolling"};
+  const auto use = apply_scene_settings(s, {parse_scene_setting("materials.*.psi=0.17"),
+                                            parse_scene_setting("materials.*.mu_k=0.45"),
+                                            parse_scene_setting("time_step.eps=0.2"),
+                                            parse_scene_setting("model.rolling=shifted_normal_literal")});
+  BOOST_TEST(s.materials[0].contact.rolling.psi == 0.0);   // kept
+  BOOST_TEST(s.materials[1].contact.rolling.psi == 0.17);  // 'grain' is not the scene's own
+  BOOST_TEST(s.materials[0].contact.tangential.mu_k == 0.45);
+  BOOST_TEST(s.time_step.eps == 0.05);
+  BOOST_TEST((s.rolling == RollingLawKind::shifted_normal));
+  BOOST_TEST(use[0].kept == 1);
+  BOOST_TEST(use[0].changed == 1);  // the other material changed
+  BOOST_TEST(use[1].kept == 0);
+  BOOST_TEST(use[2].kept == 1);
+  BOOST_TEST(use[2].changed == 0);
+  BOOST_TEST(use[3].kept == 1);
+  // without own keys the same patch changes them all
+  Scene t = two_material_scene();
+  apply_scene_settings(t, {parse_scene_setting("materials.*.psi=0.17"), parse_scene_setting("model.rolling=shifted_normal_literal")});
+  BOOST_TEST(t.materials[0].contact.rolling.psi == 0.17);
+  BOOST_TEST((t.rolling == RollingLawKind::shifted_normal_literal));
+}
+
+// A reading file: its settings checked when read, its name the file's, a bad file named with
+// the key; data/readings holds the thesis, literal and (once calibrated) calibrated readings.
+BOOST_AUTO_TEST_CASE(readings_are_read_checked_and_written_back) {
+  namespace fs = std::filesystem;
+  const study::Reading th = study::load_reading("thesis");
+  BOOST_TEST(th.name == "thesis");
+  BOOST_TEST(th.settings.empty());
+  const study::Reading li = study::load_reading("literal");
+  BOOST_TEST(li.settings.size() == 1u);
+  BOOST_TEST(li.settings[0] == "model.rolling=shifted_normal_literal");
+  BOOST_TEST(contains(error_of([] { study::load_reading("no_such_reading"); }), "the readings are:"));
+  const fs::path dir = fs::temp_directory_path() / fs::path("dem2d_reading_test");
+  fs::create_directories(dir);
+  study::Reading r;
+  r.name = "trial";
+  r.description = "a test";
+  r.settings = {"materials.sand.psi=0.175"};
+  r.provenance = {{"value", "0.175"}, {"seeds", "3"}, {"study", "biaxial"}};
+  const std::string path = (dir / "trial.toml").string();
+  study::write_reading(r, path);
+  const study::Reading back = study::load_reading(path);
+  BOOST_TEST(back.name == "trial");
+  BOOST_TEST(back.settings == r.settings);
+  BOOST_TEST(back.provenance.at("value") == "0.175");
+  BOOST_TEST(back.provenance.at("seeds") == "3");
+  {
+    std::ofstream f((dir / "bad.toml").string());
+    f << "name = \"bad\"\nsettings = [\"materials.sand.psi=-2\"]\n";
+  }
+  BOOST_TEST(contains(error_of([&] { study::load_reading((dir / "bad.toml").string()); }), "key 'settings'"));
+  BOOST_TEST(study::reading_report_folder("R", "thesis", "wall") == "R/wall");
+  BOOST_TEST(study::reading_report_folder("R", "calibrated", "wall") == "R/calibrated/wall");
+  fs::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(bad_settings_name_the_key_the_value_and_what_was_expected) {

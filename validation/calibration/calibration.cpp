@@ -362,19 +362,18 @@ Result calibrate(const Options& o) {
     write_outputs(o, r);
     return r;
   };
-  // the ends one after the other: an end that meets the criterion saves the other's runs
+  // both ends first, as a bracketing solver needs them: they give the slope, so the root and
+  // its uncertainty are known even when an end already meets the criterion
   const double flo = f_of(o.lo, &c);
-  if (meets(o, r.iterates.back())) {
-    r.stopped_at = 0;
-    r.reason = "the lower end of the bracket meets the criterion";
-    return finish();
-  }
   const double fhi = f_of(o.hi, &c);
-  if (meets(o, r.iterates.back())) {
-    r.stopped_at = int(r.iterates.size()) - 1;
-    r.reason = "the upper end of the bracket meets the criterion";
-    return finish();
-  }
+  for (std::size_t k = 0; k < r.iterates.size(); ++k)
+    if (meets(o, r.iterates[k]) &&
+        (r.stopped_at < 0 || std::abs(r.iterates[k].mean - o.target) <
+                                 std::abs(r.iterates[std::size_t(r.stopped_at)].mean - o.target))) {
+      r.stopped_at = int(k);
+      r.reason = fmt::format("the {} end of the bracket meets the criterion", k == 0 ? "lower" : "upper");
+    }
+  if (r.stopped_at >= 0) return finish();
   if (flo * fhi > 0) {
     r.reason = "the bracket does not hold the target";
     finish();

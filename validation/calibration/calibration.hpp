@@ -10,7 +10,8 @@
 // runs it has finished when started again, and its runs are the ones Slurm or GNU parallel
 // would run (the commands are in the report).
 //
-// It stops at the first iterate whose 95 % interval of the mean holds TARGET and whose mean is
+// Both ends of the bracket are evaluated first. It stops at the first iterate whose 95 %
+// interval of the mean holds TARGET and whose mean is
 // within `tolerance` of it (the interval alone is too wide with a few seeds), or after
 // max_iterations. The root is interpolated linearly between the two iterates nearest TARGET on
 // either side; its uncertainty is the standard error of the mean there over the local slope.

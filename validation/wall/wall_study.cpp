@@ -57,7 +57,13 @@ double base_height_for(const std::string& size) { return size == "full" ? 0.005 
 // for the passive test at full size; we move it 5 times faster, at an inertial number near
 // 4e-6 (quasi-static well below 1e-3), and measure the effect at half this speed.
 constexpr double wall_speed = 5e-4;
-constexpr double passive_s_max = 0.05, active_s_max = 0.01;  // S / H at the end
+// The passive test runs to S/H = 0.1: far enough past the thesis's peak (0.03-0.04) for a peak
+// and a residual to show if the model has them (at 0.05 K_p was still rising).
+constexpr double passive_s_max = 0.1, active_s_max = 0.01;  // S / H at the end
+// The passive rate check: half the speed on the smoke sample; at full size twice the speed (a
+// half-speed passive test to S/H = 0.1 would cost four times the study's passive test): if K_p
+// and the residual do not move from 2v to v, the study's v is on the quasi-static side.
+double passive_check_factor(bool full) { return full ? 2.0 : 0.5; }
 double ramp_time_for(const std::string& size) { return size == "full" ? 0.3 : 0.15; }
 
 // phi_peak and phi_c of the biaxial study (its summary.json beside ours, else the committed one;
@@ -300,8 +306,9 @@ study::Report run(const Options& opt) {
   };
   std::vector<MoveSpec> jobs = {spec("passive", true, wall_speed), spec("active", false, wall_speed),
                                 spec("active_half_speed", false, 0.5 * wall_speed)};
-  R.has_passive_half = !full;  // the passive rate check at smoke size only (cheap there)
-  if (R.has_passive_half) jobs.push_back(spec("passive_half_speed", true, 0.5 * wall_speed));
+  R.has_passive_half = true;  // the passive rate check (passive_check_factor)
+  const double pcf = passive_check_factor(full);
+  jobs.push_back(spec(full ? "passive_double_speed" : "passive_half_speed", true, pcf * wall_speed));
   std::vector<MoveResult> res = study::run_pool<MoveResult>(
       jobs, opt.jobs, [](const MoveSpec& m) { return m.s_max / m.speed; },
       [&](const MoveSpec& m) {
@@ -387,7 +394,8 @@ study::Report run(const Options& opt) {
   m.push_back({"rate_check_ka_diff", (Ah.end - A.end) / q, no_value, "-", "half speed minus study speed"});
   m.push_back({"rate_check_active_reach_diff", Ah.reach_s - A.reach_s, no_value, "-", "the same, S_a/H"});
   if (R.has_passive_half) {
-    m.push_back({"rate_check_kp_peak_diff", (Ph.peak - P.peak) / q, no_value, "-", "half speed minus study speed"});
+    m.push_back({"rate_check_kp_peak_diff", (Ph.peak - P.peak) / q, no_value, "-",
+                 fmt::format("{} speed minus study speed", full ? "double" : "half")});
     m.push_back({"rate_check_kp_residual_diff", (Ph.residual - P.residual) / q, no_value, "-", "the same, residual"});
   }
   m.push_back({"dt", R.load.dt, no_value, "s", "0.1 sqrt(m_min / kn)"});
@@ -427,7 +435,7 @@ study::Report run(const Options& opt) {
         fmt::format("K_a at half speed {:+.4f}", (Ah.end - A.end) / q), false);
   if (R.has_passive_half)
     check("rate_check_passive", std::abs(Ph.peak - P.peak) / q <= 0.1,
-          fmt::format("K_p peak at half speed {:+.4f}", (Ph.peak - P.peak) / q), false);
+          fmt::format("K_p peak at {} speed {:+.4f}", full ? "double" : "half", (Ph.peak - P.peak) / q), false);
   {
     bool rises = R.passive.layers.size() == 2;
     if (rises)
@@ -502,12 +510,13 @@ study::Report run(const Options& opt) {
       "(H_max + H_0) / 2, V_S the backfill grains' area: the passive wall takes H S_p from the volume, the active wall adds "
       "H S_a (the thesis prints a minus in both formulas; with it the active backfill could only contract, where the "
       "thesis reads dilation). Moves: the wall translated at {:.1e} m/s (the thesis: 1e-4 m/s; ours is 5 times faster to "
-      "keep the passive test to {:.0f} s of simulated time, at an inertial number of {:.1e}; the rate check at half speed, "
-      "on the active test{}) to S/H = {} (passive) and {} (active).",
+      "keep the passive test to {:.0f} s of simulated time, at an inertial number of {:.1e}; the rate check at half speed "
+      "on the active test, {}) to S/H = {} (passive) and {} (active).",
       rc.dmin * 1e3, rc.dmax * 1e3, R.load.grains, rc.pressure / 1e3, rc.width * 1e3, rc.height * 1e3,
       ls.wall_base_height * 1e3, L * 1e3, L / H, rankine_passive_len / L, phi.peak, R.load.dt, R.load.chain, ls.ramp_time,
       q / 1e3, R.load.h0 * 1e3, wall_speed, passive_s_max * H / wall_speed,
-      R.passive.rows.empty() ? 0.0 : R.passive.rows.front().inertial, R.has_passive_half ? " and the passive test" : "",
+      R.passive.rows.empty() ? 0.0 : R.passive.rows.front().inertial, full ? "at twice the speed on the passive test (half the speed there would cost four times the passive test)"
+           : "at half speed on the passive test",
       passive_s_max, active_s_max);
   x.results = fmt::format(
       "- **Fig. 5.11** (`fig_5_11_k_ramp.png`, `fig_5_10_sigma_h_ramp.png`): K = {:.3f} at 5 kPa, {:.3f} on average over "
@@ -539,7 +548,8 @@ study::Report run(const Options& opt) {
       A.e_start, A.e_end, P.peak / q, A.end / q, A.reach_s, phi.peak, phi.crit, phi.source, rankine_kp(phi.peak),
       rankine_ka(phi.peak), rankine_ka(phi.crit), P.peak / q, A.end / q,
       R.passive.rows.empty() ? 0.0 : R.passive.rows.front().inertial, (Ah.end - A.end) / q, Ah.reach_s - A.reach_s,
-      R.has_passive_half ? fmt::format("; passive K_p peak by {:+.4f}, residual by {:+.4f}", (Ph.peak - P.peak) / q,
+      R.has_passive_half ? fmt::format("; passive at {} speed: K_p peak by {:+.4f}, residual by {:+.4f}",
+                                       full ? "double" : "half", (Ph.peak - P.peak) / q,
                                        (Ph.residual - P.residual) / q)
                          : std::string());
   // the words follow the numbers: each statement is chosen by the comparison it makes
