@@ -8,6 +8,7 @@
 #include "core/types.hpp"
 #include "validation/audit/audit_run.hpp"
 #include "validation/audit/comparison.hpp"
+#include "validation/study/reading.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -43,6 +44,10 @@ void add_audit(CLI::App& app) {
   sub->add_option("--set", a->o.sets,
                   "change every scene the cases and studies build, e.g. --set model.rolling=none, "
                   "--set materials.sand.mu_k=0.45, --set 'materials.*.psi=0' (keys: docs/running.md)");
+  sub->add_option("--reading", a->o.reading,
+                  "the reading of the model (data/readings/NAME.toml); a reading other than thesis is compared with "
+                  "its own baselines, data/baselines/readings/NAME/ (unless --against is given)")
+      ->capture_default_str();
   sub->add_option("--studies", a->o.studies, "only these studies (comma-separated; none: only the verification suite)")
       ->delimiter(',');
   sub->add_option("--against", a->o.against, "the baselines' folder")->capture_default_str();
@@ -55,12 +60,18 @@ void add_audit(CLI::App& app) {
   sub->add_flag("--update", a->o.update, "write the baselines from this run (needs --why)");
   sub->add_option("--why", a->o.why, "with --update: why the baselines change; stored with them");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
-  sub->callback([a]() {
+  sub->callback([a, sub]() {
     audit::AuditOptions o = a->o;
+    const study::Reading reading = study::load_reading(o.reading);
+    o.reading = reading.name;
+    o.reading_settings = reading.settings;
+    if (reading.name != "thesis" && sub->count("--against") == 0)
+      o.against = std::string(DEM2D_SOURCE_DIR) + "/data/baselines/readings/" + reading.name;
     o.progress = !a->quiet;
     o.verification = !a->skip_verification;
     o.command_line = "dem2d audit --size " + o.size;
     if (o.jobs != 1) o.command_line += fmt::format(" --jobs {}", o.jobs);
+    if (o.reading != "thesis") o.command_line += " --reading " + o.reading;
     for (const auto& s : o.sets) o.command_line += " --set " + s;
     if (!o.studies.empty()) {
       o.command_line += " --studies ";

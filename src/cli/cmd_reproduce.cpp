@@ -165,7 +165,7 @@ void add_reproduce(CLI::App& app) {
         if (!a->run.empty()) break;
       }
       if (a->assemble || plan.size() > 1) {
-        const study::Assembly as = study::assemble(*s, plan, o.out);
+        const study::Assembly as = study::assemble(*s, plan, o.out, reading.name);
         ok = ok && as.pass;
         if (!as.missing.empty()) {
           missing = true;

@@ -124,6 +124,9 @@ ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std:
   so.jobs = o.jobs;
   so.out = s.run_dir;
   so.progress = o.progress;
+  so.reading = o.reading;
+  so.settings = o.reading_settings;
+  so.settings.insert(so.settings.end(), o.sets.begin(), o.sets.end());
   say(o, fmt::format("study {} at {} size, {} run(s) at once, into {}", st.name, o.size, o.jobs, s.run_dir));
   ScenePatchScope::reset_usage();
   const auto t0 = std::chrono::steady_clock::now();
@@ -300,6 +303,7 @@ AuditResult run_audit(const AuditOptions& o) {
   if (!o.from.empty() && !fs::is_directory(o.from))
     throw InputError(fmt::format("audit --from {}: no such folder", o.from));
   std::vector<SceneSetting> settings;
+  for (const auto& t : o.reading_settings) settings.push_back(parse_scene_setting(t));
   for (const auto& t : o.sets) settings.push_back(parse_scene_setting(t));
   if (!o.update && !fs::is_directory(o.against))
     throw InputError(fmt::format("audit --against {}: no such folder of baselines", o.against));

@@ -18,6 +18,10 @@ struct AuditOptions {
   std::string size = "smoke";          // the studies' size
   int jobs = 1;                        // runs at once, one thread each
   std::vector<std::string> sets;       // key=value, every scene
+  // The reading the baselines are of (validation/study/reading.hpp): its settings come before
+  // `sets`, and unlike them may go with --update and --from (the baselines are the reading's).
+  std::string reading = "thesis";
+  std::vector<std::string> reading_settings;
   std::vector<std::string> studies;    // empty: every registered study
   bool verification = true;            // run the verification suite
   std::string against;                 // the baselines' folder

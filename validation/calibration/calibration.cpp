@@ -143,7 +143,9 @@ Iterate evaluate(const Options& o, double x, int index) {
   it.lo95 = s.lo;
   it.hi95 = s.hi;
   it.n = s.n;
-  it.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the runs' own time (the ensemble's summary): a call that finds them complete from an
+  // earlier call reports what they cost, not the second it took to find them
+  it.wall_s = doc.number_or("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   say(o, fmt::format("iterate {}: {} = {}: {} = {:.3f} +- {:.3f} (95 % [{:.3f}, {:.3f}], {} seeds), target {}, {}",
                      index, o.key, setting_value(x), o.metric, it.mean, it.sd, it.lo95, it.hi95, it.n, o.target,
                      study::format_duration(it.wall_s)));
@@ -287,7 +289,7 @@ void write_outputs(const Options& o, Result& r) {
     if (!o.bracket_why.empty()) fmt::format_to(out, "The bracket: {}\n\n", o.bracket_why);
     fmt::format_to(out, "Iterates run at {} rounded to {}.\n\n", o.key, o.resolution);
     fmt::format_to(out, "## Iterates\n\n![{} against {}](calibration_{}.png)\n\n", o.metric, o.key, o.metric);
-    fmt::format_to(out, "| # | {} | {} mean +- sd [{}] | 95 % interval | mean - target | seeds | each seed | run time | "
+    fmt::format_to(out, "| # | {} | {} mean +- sd [{}] | 95 % interval | mean - target | seeds | each seed | run time (runs summed) | "
                         "folder |\n|---|---|---|---|---|---|---|---|---|\n",
                    o.key, o.metric, unit);
     for (const auto& it : r.iterates) {

@@ -32,7 +32,7 @@ struct Options {
   std::string size = "full";
   int seeds = 3;
   int jobs = 3;                // runs at once, one thread each (more than the cores: the tail packs)
-  double tolerance = 0.5;      // |mean - target| to stop, in METRIC's unit
+  double tolerance = 0.3;      // |mean - target| to stop, in METRIC's unit
   int max_iterations = 8;      // evaluations after the bracket's two
   // Iterates are run at x rounded to this step (a value a reader can quote; finer than the
   // ensemble resolves): 0 keeps GSL's x as it is.

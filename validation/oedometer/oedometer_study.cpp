@@ -397,7 +397,7 @@ study::Report run(const Options& opt) {
       "the top a rigid plate servo-controlled to the target vertical stress (gain as the biaxial study, speed capped at an "
       "inertial number of 1e-3 at 10 kPa). All four walls smooth (Table 3.3 stiffness and damping, mu = 0, no rolling "
       "resistance): the thesis makes the side walls smooth; the plate and bottom are our choice, and a sensitivity run of (a) gives them the grains' friction (mu_s 0.5, mu_k 0.4). Grains: Table 3.3, "
-      "stick-slip (mu_s = 0.5, mu_k = 0.4), shifted-normal rolling resistance psi = 0.5 (eq. 4.5-4.6), dt = 0.1 sqrt(m_min / kn) = "
+      "stick-slip (mu_s = 0.5, mu_k = 0.4), shifted-normal rolling resistance (eq. 4.5-4.6) with psi = 0.5 as the thesis writes it, unless the reading in the header sets another, dt = 0.1 sqrt(m_min / kn) = "
       "{:.3g} s. Friction is switched on and the sample brought to rest under the plate at 10 kPa (plate within 1 %, "
       "unbalanced force ratio below 1e-3) before the first loading; after the path it is brought to rest again at 10 kPa.\n\n"
       "Paths (the thesis gives no rate; ours and its check are our choice): the plate's target moves linearly at "

@@ -496,7 +496,7 @@ study::Text words(const StudyResult& R) {
   x.setup = fmt::format(
       "Sample: the biaxial study's (`validation/biaxial/biaxial_recipe.hpp`, the same function, so the same bits): {} "
       "grains, d in [{:.0f}, {:.0f}] mm, isotropic compression at {:.0f} kPa with mu = 0{}. Contacts: Table 3.3 with "
-      "the stick-slip law and the shifted-normal rolling resistance (psi = 0.5), smooth walls, as the biaxial study.\n\n"
+      "the stick-slip law and the shifted-normal rolling resistance (psi = 0.5 as the thesis writes it, unless the reading in the header sets another), smooth walls, as the biaxial study.\n\n"
       "**CBCT** (path OA of Fig. 5.20): the biaxial study's test at sigma_3 = 50, 100 and 150 kPa (consolidation to "
       "sigma_3 with friction on, platens closing at eps_dot = {:.4g} 1/s to {:.0f} % of axial strain, lateral walls "
       "servo-controlled to sigma_3). Peak: the row of largest q; residual: the mean over the last 10 % of axial "

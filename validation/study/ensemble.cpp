@@ -62,7 +62,8 @@ std::string first_line(const std::string& path) {
 
 }  // namespace
 
-Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const std::string& out) {
+Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const std::string& out,
+                  const std::string& reading) {
   Assembly a;
   std::vector<const RunSpec*> runs;
   for (const auto& r : plan) {
@@ -168,7 +169,7 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     if (!js) throw InputError(fmt::format("cannot write '{}'", out + "/summary.json"));
     js << "{\"study\": " << jstr(study.name) << ", \"size\": " << jstr(r0.size) << ", \"grains\": " << grains
        << ", \"wall_s\": " << jnum(wall) << ", \"threads\": " << r0.threads << ", \"commit\": " << jstr(commit)
-       << ", \"reading\": " << jstr(r0.reading) << ", \"settings\": " << jlist(r0.settings)
+       << ", \"reading\": " << jstr(reading != "thesis" ? reading : r0.reading) << ", \"settings\": " << jlist(r0.settings)
        << ", \"headline_only\": " << (r0.headline_only ? "true" : "false")
        << ",\n \"seeds\": " << plan.size() << ", \"samples\": " << n << ", \"runs\": " << jlist(a.present)
        << ", \"missing\": " << jlist(a.missing) << ",\n \"metrics\": [\n";
@@ -225,11 +226,16 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     fmt::format_to(o, "{}[{}]({}/report.md)", k ? ", " : "", rel, rel);
   }
   fmt::format_to(o, ".\n\n");
-  if (!r0.settings.empty() || r0.reading != "thesis") {
+  if (!r0.settings.empty() || r0.reading != "thesis" || reading != "thesis") {
     std::string s;
     for (const auto& x : r0.settings) s += (s.empty() ? "`" : ", `") + x + "`";
-    fmt::format_to(o, "**Reading: {}**{}{}; the study's own variations keep their values.\n\n", r0.reading,
-                   s.empty() ? "" : ": every scene with ", s);
+    const std::string name = reading != "thesis" ? reading : r0.reading;
+    fmt::format_to(o, "**Reading: {}**{}{}{}; the study's own variations keep their values.\n\n", name,
+                   s.empty() ? "" : ": every scene with ", s,
+                   r0.reading != name ? fmt::format(" (the runs were made with these settings under the name `{}`: "
+                                                    "the same model, e.g. a calibration's iterate)",
+                                                    r0.reading)
+                                      : std::string());
   }
   if (r0.headline_only)
     fmt::format_to(o, "**Headline runs only** (a calibration iterate): the readings and checks were not run.\n\n");

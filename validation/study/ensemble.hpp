@@ -23,6 +23,10 @@ struct Assembly {
 
 // Assembles the present runs of `plan` into `out`; names the missing ones (in report.md and
 // summary.json, and returned). Throws InputError when no run is present.
-Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const std::string& out);
+// reading: the reading the assembly is made for (Options::reading); the runs' summaries say
+// which settings they ran, and the report names both when the runs carry no reading name of
+// their own (runs made by `dem2d calibrate` with --set, say).
+Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const std::string& out,
+                  const std::string& reading = "thesis");
 
 }  // namespace dem2d::study

@@ -107,12 +107,12 @@ void write_reading(const Reading& r, const std::string& path) {
   t.insert("settings", a);
   toml::table p;
   for (const auto& [k, v] : r.provenance) {
-    // numbers stay numbers, so that a reader takes them as such
     char* e = nullptr;
     const double d = std::strtod(v.c_str(), &e);
+    // whole numbers as TOML integers; any other value as the string given, so that a
+    // decimal reads back with the digits it was written with (a TOML float prints 17 digits)
     const bool integer = v.find_first_of(".eE") == std::string::npos;
     if (!v.empty() && e && *e == '\0' && integer) p.insert(k, static_cast<int64_t>(d));
-    else if (!v.empty() && e && *e == '\0') p.insert(k, d);
     else p.insert(k, v);
   }
   t.insert("provenance", p);
