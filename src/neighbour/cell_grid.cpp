@@ -1,6 +1,7 @@
 #include "neighbour/cell_grid.hpp"
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace dem2d {
 
@@ -13,10 +14,36 @@ void CellGrid::bin(const Grains& g, double skin) {
     rmax = std::max(rmax, g.r[k]);
   }
   h_ = 2.0 * rmax + skin;
+  auto too_many = [&](double x0, double x1, double y0, double y1) {
+    return ((x1 - x0) / h_ + 1) * ((y1 - y0) / h_ + 1) > 4.0 * double(n) + 16.0;
+  };
+  // A few grains thrown far from a pile (one squeezed out of a backfill, say) would stretch
+  // the grid over empty space, and the cap below would then make every cell hold thousands of
+  // grains: the search turns quadratic. So when the full extent asks for too many cells, the
+  // grid spans the grains between the 0.1 % and 99.9 % quantiles of x and y (plus a cell),
+  // and the grains outside are clamped into the edge cells. Clamping never moves two grains
+  // more than one cell apart along an axis if they were at most one apart, so the stencil
+  // still finds every pair (tests/unit/test_cell_grid.cpp). With fewer than 1000 grains no
+  // grain is trimmed, and a scene whose full extent fits keeps its grid unchanged.
+  if (too_many(xmin, xmax, ymin, ymax) && n >= 1000) {
+    const std::size_t k = n / 1000;
+    std::vector<double> v(g.x.begin(), g.x.begin() + std::ptrdiff_t(n));
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+    const double qx0 = v[k];
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(n - 1 - k), v.end());
+    const double qx1 = v[n - 1 - k];
+    v.assign(g.y.begin(), g.y.begin() + std::ptrdiff_t(n));
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+    const double qy0 = v[k];
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(n - 1 - k), v.end());
+    const double qy1 = v[n - 1 - k];
+    xmin = std::max(xmin, qx0 - h_); xmax = std::min(xmax, qx1 + h_);
+    ymin = std::max(ymin, qy0 - h_); ymax = std::min(ymax, qy1 + h_);
+  }
   x0_ = xmin; y0_ = ymin;
   nx_ = std::max(1L, long((xmax - xmin) / h_) + 1);
   ny_ = std::max(1L, long((ymax - ymin) / h_) + 1);
-  // A cloud of few grains spread far apart would ask for a huge grid: cap the cell count
+  // A cloud of few grains spread far apart would still ask for a huge grid: cap the cell count
   // at a few per grain by enlarging the cells (correct for any cell >= 2 rmax + skin).
   while (double(nx_) * double(ny_) > 4.0 * double(n) + 16.0) {
     h_ *= 2.0;
@@ -27,8 +54,9 @@ void CellGrid::bin(const Grains& g, double skin) {
   resize_reusing(cell_of_, n);
   assign_reusing(start_, nc + 1, index_t{0});
   for (std::size_t k = 0; k < n; ++k) {
-    const long cx = std::min(nx_ - 1, long((g.x[k] - x0_) / h_));
-    const long cy = std::min(ny_ - 1, long((g.y[k] - y0_) / h_));
+    // clamped into the grid on both sides (grains outside a trimmed extent, above)
+    const long cx = std::clamp(long(std::floor((g.x[k] - x0_) / h_)), 0L, nx_ - 1);
+    const long cy = std::clamp(long(std::floor((g.y[k] - y0_) / h_)), 0L, ny_ - 1);
     cell_of_[k] = index_t(cy * nx_ + cx);
     ++start_[std::size_t(cell_of_[k]) + 1];
   }
