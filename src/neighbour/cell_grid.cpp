@@ -27,16 +27,17 @@ void CellGrid::bin(const Grains& g, double skin) {
   // grain is trimmed, and a scene whose full extent fits keeps its grid unchanged.
   if (too_many(xmin, xmax, ymin, ymax) && n >= 1000) {
     const std::size_t k = n / 1000;
-    std::vector<double> v(g.x.begin(), g.x.begin() + std::ptrdiff_t(n));
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    const double qx0 = v[k];
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(n - 1 - k), v.end());
-    const double qx1 = v[n - 1 - k];
-    v.assign(g.y.begin(), g.y.begin() + std::ptrdiff_t(n));
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    const double qy0 = v[k];
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(n - 1 - k), v.end());
-    const double qy1 = v[n - 1 - k];
+    std::vector<double> v;
+    auto quantiles = [&](const std::vector<double>& c, double& lo, double& hi) {
+      v.assign(c.begin(), c.begin() + std::ptrdiff_t(n));
+      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+      lo = v[k];
+      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(n - 1 - k), v.end());
+      hi = v[n - 1 - k];
+    };
+    double qx0, qx1, qy0, qy1;
+    quantiles(g.x, qx0, qx1);
+    quantiles(g.y, qy0, qy1);
     xmin = std::max(xmin, qx0 - h_); xmax = std::min(xmax, qx1 + h_);
     ymin = std::max(ymin, qy0 - h_); ymax = std::min(ymax, qy1 + h_);
   }

@@ -195,37 +195,30 @@ Verdict c6(const Reading& r) {
   const Summary& s = r.stress_path;
   if (!s.present) return missing(r, "stress-path summary");
   const Num pb = s.get("phi_buct"), pp = s.get("phi_cbct_peak"), pc = s.get("phi_cbct_c"), ka = r.wall.get("ka");
-  if (!r.wall.present) {
-    // the BUCT's own parts decide alone when one of them fails; the Rankine part needs the wall
-    const bool between = pc.v < pb.v && pb.v < pp.v;
-    const auto nopeak = s.checks_pass("buct_no_distinct_peak_"), dil = s.checks_pass("buct_dilates_throughout_");
-    const bool shape = nopeak.value_or(false) && dil.value_or(false);
-    Verdict v{r.name, between && shape ? "not run" : "does not hold",
-              fmt::format("phi_BUCT {} against phi_c {} and phi_peak {} (the stress path's CBCT); no distinct peak: {}; "
-                          "dilates throughout: {}; the wall's K_a: not run",
-                          pb.str(2), pc.str(2), pp.str(2), nopeak ? (*nopeak ? "yes" : "no") : "-",
-                          dil ? (*dil ? "yes" : "no") : "-"),
-              ""};
-    v.why = !between ? "phi_BUCT is not between the CBCT's phi_c and phi_peak (the wall's K_a part not run)."
-            : !shape ? "the BUCT softens after its maximum (q falls below 95 % of q_max) or contracts somewhere (the "
-                       "wall's K_a part not run)."
-                     : "the wall summary is not in " + r.folder + " (the Rankine part needs its K_a).";
-    return v;
-  }
-  const double kab = wall::rankine_ka(pb.v);
   const bool between = pc.v < pb.v && pb.v < pp.v;
-  const bool matches = rel(ka.v, kab) <= match_rel;
   const auto nopeak = s.checks_pass("buct_no_distinct_peak_"), dil = s.checks_pass("buct_dilates_throughout_");
   const bool shape = nopeak.value_or(false) && dil.value_or(false);
-  Verdict v{r.name, yes(between && matches && shape),
-            fmt::format("phi_BUCT {} between phi_c {} and phi_peak {} (the stress path's CBCT); Rankine K_a(phi_BUCT) "
-                        "= {:.3f} against the wall's K_a {} ({:+.0f} %); no distinct peak: {}; dilates throughout: {}",
-                        pb.str(2), pc.str(2), pp.str(2), kab, ka.str(3), 100 * (ka.v / kab - 1),
-                        nopeak ? (*nopeak ? "yes" : "no") : "-", dil ? (*dil ? "yes" : "no") : "-"),
+  // the Rankine part needs the wall's K_a; the BUCT's own parts decide alone when one fails
+  const bool wall = r.wall.present;
+  const double kab = wall::rankine_ka(pb.v);
+  const bool matches = wall && rel(ka.v, kab) <= match_rel;
+  const std::string rankine =
+      wall ? fmt::format("Rankine K_a(phi_BUCT) = {:.3f} against the wall's K_a {} ({:+.0f} %)", kab, ka.str(3),
+                         100 * (ka.v / kab - 1))
+           : std::string("the wall's K_a: not run");
+  Verdict v{r.name, !wall && between && shape ? "not run" : yes(between && matches && shape),
+            fmt::format("phi_BUCT {} between phi_c {} and phi_peak {} (the stress path's CBCT); {}; no distinct peak: "
+                        "{}; dilates throughout: {}",
+                        pb.str(2), pc.str(2), pp.str(2), rankine, nopeak ? (*nopeak ? "yes" : "no") : "-",
+                        dil ? (*dil ? "yes" : "no") : "-"),
             ""};
-  if (!between) v.why = "phi_BUCT is not between the CBCT's phi_c and phi_peak.";
-  else if (!matches) v.why = fmt::format("Rankine with phi_BUCT misses the wall's K_a by {:.0f} %.", 100 * rel(ka.v, kab));
-  else if (!shape) v.why = "the BUCT softens after its maximum (q falls below 95 % of q_max) or contracts somewhere.";
+  const std::string no_wall = wall ? "" : " (the wall's K_a part not run)";
+  if (!between) v.why = "phi_BUCT is not between the CBCT's phi_c and phi_peak" + no_wall + ".";
+  else if (wall && !matches)
+    v.why = fmt::format("Rankine with phi_BUCT misses the wall's K_a by {:.0f} %.", 100 * rel(ka.v, kab));
+  else if (!shape)
+    v.why = "the BUCT softens after its maximum (q falls below 95 % of q_max) or contracts somewhere" + no_wall + ".";
+  else if (!wall) v.why = "the wall summary is not in " + r.folder + " (the Rankine part needs its K_a).";
   return v;
 }
 

@@ -226,17 +226,7 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     fmt::format_to(o, "{}[{}]({}/report.md)", k ? ", " : "", rel, rel);
   }
   fmt::format_to(o, ".\n\n");
-  if (!r0.settings.empty() || r0.reading != "thesis" || reading != "thesis") {
-    std::string s;
-    for (const auto& x : r0.settings) s += (s.empty() ? "`" : ", `") + x + "`";
-    const std::string name = reading != "thesis" ? reading : r0.reading;
-    fmt::format_to(o, "**Reading: {}**{}{}{}; the study's own variations keep their values.\n\n", name,
-                   s.empty() ? "" : ": every scene with ", s,
-                   r0.reading != name ? fmt::format(" (the runs were made with these settings under the name `{}`: "
-                                                    "the same model, e.g. a calibration's iterate)",
-                                                    r0.reading)
-                                      : std::string());
-  }
+  fmt::format_to(o, "{}", reading_line(reading != "thesis" ? reading : r0.reading, r0.settings, r0.reading));
   if (r0.headline_only)
     fmt::format_to(o, "**Headline runs only** (a calibration iterate): the readings and checks were not run.\n\n");
   if (!a.missing.empty()) {

@@ -102,6 +102,22 @@ Item shape_item(const std::vector<Check>& checks, const std::string& id, const s
   return it;
 }
 
+std::string reading_line(const std::string& reading, const std::vector<std::string>& settings,
+                         const std::string& runs_reading) {
+  if (settings.empty() && reading == "thesis") return "";
+  std::string s;
+  for (const auto& x : settings) s += (s.empty() ? "`" : ", `") + x + "`";
+  return fmt::format("**Reading: {}**{}{}{}. The thesis's parameters as written are the reading `thesis` "
+                     "(reports/README.md puts both side by side); a study's own variations (its psi = 0 and psi = 1 "
+                     "readings, its halved time step) keep their values.\n\n",
+                     reading, s.empty() ? "" : ": every scene with ", s,
+                     !runs_reading.empty() && runs_reading != reading
+                         ? fmt::format(" (the runs were made with these settings under the name `{}`: the same "
+                                       "model, e.g. a calibration's iterate)",
+                                       runs_reading)
+                         : std::string());
+}
+
 void write_summary_json(const Report& R, const std::string& path) {
   std::ofstream js = open_for_writing(path);
   js << "{\"study\": " << jstr(R.study) << ", \"size\": " << jstr(R.size) << ", \"grains\": " << R.grains
@@ -149,15 +165,7 @@ void write_report_md(const Report& R, const std::string& path) {
                  R.study, R.size, R.threads, R.reading == "thesis" ? "" : " --reading " + R.reading, R.commit,
                  dirty ? " (the engine or study sources had changes not yet committed)" : "", date,
                  format_duration(R.wall_s), R.threads);
-  if (!R.settings.empty() || R.reading != "thesis") {
-    std::string s;
-    for (const auto& x : R.settings) s += (s.empty() ? "`" : ", `") + x + "`";
-    fmt::format_to(o,
-                   "**Reading: {}**{}{}. The thesis's parameters as written are the reading `thesis` "
-                   "(reports/README.md puts both side by side); a study's own variations (its psi = 0 and psi = 1 "
-                   "readings, its halved time step) keep their values.\n\n",
-                   R.reading, s.empty() ? "" : ": every scene with ", s);
-  }
+  fmt::format_to(o, "{}", reading_line(R.reading, R.settings));
   if (R.headline_only)
     fmt::format_to(o, "**Headline runs only** (a calibration iterate): the readings and the rate and time-step "
                       "checks were not run.\n\n");

@@ -7,6 +7,7 @@
 #include "validation/study/study.hpp"
 
 #include <string>
+#include <vector>
 
 namespace dem2d::study {
 
@@ -30,5 +31,10 @@ const Metric* find_metric(const std::vector<Metric>& metrics, const std::string&
 double metric_value(const std::vector<Metric>& metrics, const std::string& name);        // NaN: absent
 double metric_thesis(const std::vector<Metric>& metrics, const std::string& name);       // NaN: absent
 std::string format_duration(double seconds);  // "42 s", "3.2 min", "1.4 h"
+// The report line naming the reading a study ran at and its settings ("" for the thesis reading
+// with no settings); runs_reading: the name the runs themselves carry, when it differs (an
+// assembly of a calibration's iterate, made with --set).
+std::string reading_line(const std::string& reading, const std::vector<std::string>& settings,
+                         const std::string& runs_reading = "");
 
 }  // namespace dem2d::study

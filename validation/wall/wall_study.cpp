@@ -162,8 +162,8 @@ plot::Line layer_line(const std::string& title, const Layers& l) {
 
 struct Runs {
   LoadResult load;
-  MoveResult passive, passive_half, active, active_half;
-  bool has_passive_half = false;
+  // passive_check: the passive test at passive_check_factor times the speed (the rate check)
+  MoveResult passive, passive_check, active, active_half;
 };
 
 void draw(const std::string& out, const sample::Prepared& smp, const Runs& R) {
@@ -256,7 +256,7 @@ void draw(const std::string& out, const sample::Prepared& smp, const Runs& R) {
     }
     plot::plot_lines(ls, "S / H", ylabel, f(file), false, false, title);
   };
-  const MoveResult* ph = R.has_passive_half ? &R.passive_half : nullptr;
+  const MoveResult* ph = &R.passive_check;
   two(R.passive, ph, [](const MoveRow& r) { return r.sigma_h / 1e3; }, "sigma_h [kPa]", "fig_5_16a_passive_sigma_h.png", "passive");
   two(R.active, &R.active_half, [](const MoveRow& r) { return r.sigma_h / 1e3; }, "sigma_h [kPa]", "fig_5_16b_active_sigma_h.png", "active");
   two(R.passive, ph, [](const MoveRow& r) { return r.e; }, "void ratio e", "fig_5_17a_passive_void_ratio.png", "passive");
@@ -306,7 +306,6 @@ study::Report run(const Options& opt) {
   };
   std::vector<MoveSpec> jobs = {spec("passive", true, wall_speed), spec("active", false, wall_speed),
                                 spec("active_half_speed", false, 0.5 * wall_speed)};
-  R.has_passive_half = true;  // the passive rate check (passive_check_factor)
   const double pcf = passive_check_factor(full);
   jobs.push_back(spec(full ? "passive_double_speed" : "passive_half_speed", true, pcf * wall_speed));
   std::vector<MoveResult> res = study::run_pool<MoveResult>(
@@ -320,14 +319,14 @@ study::Report run(const Options& opt) {
   R.passive = std::move(res[0]);
   R.active = std::move(res[1]);
   R.active_half = std::move(res[2]);
-  if (R.has_passive_half) R.passive_half = std::move(res[3]);
+  R.passive_check = std::move(res[3]);
 
   // --- reductions
   const AtRest& a = R.load.rest;
   const double H = R.load.height, L = R.load.xr - R.load.xl, q = a.q_u;
   const MoveNumbers P = move_numbers(R.passive, a.k0), A = move_numbers(R.active, a.k0),
                     Ah = move_numbers(R.active_half, a.k0);
-  const MoveNumbers Ph = R.has_passive_half ? move_numbers(R.passive_half, a.k0) : MoveNumbers{};
+  const MoveNumbers Ph = move_numbers(R.passive_check, a.k0);
   double k_15_30 = 0;
   int n_15_30 = 0;
   double k_5 = no_value;
@@ -393,7 +392,7 @@ study::Report run(const Options& opt) {
                fmt::format("(v/H) d_mean sqrt(rho / q_u), v = {:.1e} m/s", wall_speed)});
   m.push_back({"rate_check_ka_diff", (Ah.end - A.end) / q, no_value, "-", "half speed minus study speed"});
   m.push_back({"rate_check_active_reach_diff", Ah.reach_s - A.reach_s, no_value, "-", "the same, S_a/H"});
-  if (R.has_passive_half) {
+  {
     m.push_back({"rate_check_kp_peak_diff", (Ph.peak - P.peak) / q, no_value, "-",
                  fmt::format("{} speed minus study speed", full ? "double" : "half")});
     m.push_back({"rate_check_kp_residual_diff", (Ph.residual - P.residual) / q, no_value, "-", "the same, residual"});
@@ -433,8 +432,7 @@ study::Report run(const Options& opt) {
         fmt::format("moved soil reaches {:.3f} L", R.active.reach / L), false);
   check("rate_check_active", std::abs(Ah.end - A.end) / q <= 0.03,
         fmt::format("K_a at half speed {:+.4f}", (Ah.end - A.end) / q), false);
-  if (R.has_passive_half)
-    check("rate_check_passive", std::abs(Ph.peak - P.peak) / q <= 0.1,
+  check("rate_check_passive", std::abs(Ph.peak - P.peak) / q <= 0.1,
           fmt::format("K_p peak at {} speed {:+.4f}", full ? "double" : "half", (Ph.peak - P.peak) / q), false);
   {
     bool rises = R.passive.layers.size() == 2;
@@ -548,10 +546,8 @@ study::Report run(const Options& opt) {
       A.e_start, A.e_end, P.peak / q, A.end / q, A.reach_s, phi.peak, phi.crit, phi.source, rankine_kp(phi.peak),
       rankine_ka(phi.peak), rankine_ka(phi.crit), P.peak / q, A.end / q,
       R.passive.rows.empty() ? 0.0 : R.passive.rows.front().inertial, (Ah.end - A.end) / q, Ah.reach_s - A.reach_s,
-      R.has_passive_half ? fmt::format("; passive at {} speed: K_p peak by {:+.4f}, residual by {:+.4f}",
-                                       full ? "double" : "half", (Ph.peak - P.peak) / q,
-                                       (Ph.residual - P.residual) / q)
-                         : std::string());
+      fmt::format("; passive at {} speed: K_p peak by {:+.4f}, residual by {:+.4f}", full ? "double" : "half",
+                  (Ph.peak - P.peak) / q, (Ph.residual - P.residual) / q));
   // the words follow the numbers: each statement is chosen by the comparison it makes
   const double ka_lo = rankine_ka(phi.peak), ka_hi = rankine_ka(phi.crit), ka = A.end / q, kp = P.peak / q;
   const bool ka_between = ka >= ka_lo && ka <= ka_hi;
