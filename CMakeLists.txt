@@ -56,26 +56,32 @@ find_package(OpenMP REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(tomlplusplus QUIET)
 
-# Version and commit are written into every output file (as HDF5 attributes).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DEM2D_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DEM2D_GIT_COMMIT)
-  set(DEM2D_GIT_COMMIT "unknown")
-endif()
+# Version and commit are written into every output file (as HDF5 attributes): a generated
+# source (core/build_info.hpp), rewritten at every build only when the commit has changed.
+set(DEM2D_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(dem2d_build_info
+  COMMAND ${CMAKE_COMMAND} -DDEM2D_BI_SOURCE_DIR=${CMAKE_SOURCE_DIR} -DDEM2D_BI_VERSION=${PROJECT_VERSION}
+          -DDEM2D_BI_OUT=${DEM2D_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${DEM2D_BUILD_INFO}
+  COMMENT "build_info.cpp: the source commit")
+# once at configure time too, in this scope: the file exists before the first build, and
+# its commit is the one the package files name (cmake/install.cmake)
+set(DEM2D_BI_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+set(DEM2D_BI_VERSION ${PROJECT_VERSION})
+set(DEM2D_BI_OUT ${DEM2D_BUILD_INFO})
+include(${CMAKE_SOURCE_DIR}/cmake/write_build_info.cmake)
+set(DEM2D_GIT_COMMIT ${DEM2D_BI_COMMIT})
 
 # The engine is the library a study links (installed as dem2d::dem2d, cmake/install.cmake):
-# src/ without the command line (cli/), the benchmark (bench/) and core/aligned_heap.cpp, whose
-# global operator new/delete would replace the allocator of every program linking the package.
-# Its headers need Eigen and OpenMP only; HDF5, GSL, fmt and toml++ are used in its sources.
+# src/, whole. Its headers need Eigen and OpenMP only; HDF5, GSL, fmt and toml++ are used in
+# its sources. The command line and the benchmark sit above it, in app/.
 file(GLOB_RECURSE DEM2D_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER DEM2D_ENGINE_SOURCES EXCLUDE REGEX ".*/src/(cli|bench)/.*|.*/src/core/aligned_heap\\.cpp$")
-add_library(dem2d_engine STATIC ${DEM2D_ENGINE_SOURCES})
+add_library(dem2d_engine STATIC ${DEM2D_ENGINE_SOURCES} ${DEM2D_BUILD_INFO})
+add_dependencies(dem2d_engine dem2d_build_info)
 target_include_directories(dem2d_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:include/dem2d>)
 target_include_directories(dem2d_engine PRIVATE ${HDF5_INCLUDE_DIRS} /usr/include/toml++)
-target_compile_definitions(dem2d_engine PUBLIC
-  DEM2D_VERSION="${PROJECT_VERSION}" DEM2D_GIT_COMMIT="${DEM2D_GIT_COMMIT}" PRIVATE TOML_EXCEPTIONS=1)
+target_compile_definitions(dem2d_engine PRIVATE TOML_EXCEPTIONS=1)
 target_link_libraries(dem2d_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE GSL::gsl fmt::fmt ${HDF5_C_LIBRARIES})
 target_compile_options(dem2d_engine PRIVATE -Wall -Wextra)
@@ -88,14 +94,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(dem2d_engine INTERFACE "$<INSTALL_INTERFACE:${DEM2D_ARCH_OPTIONS}>")
 endif()
 
-# The rest of the program, linked by the executable and the tests: the command line, the
-# benchmark, the verification and validation cases, and core/aligned_heap.cpp.
-file(GLOB_RECURSE DEM2D_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/bench/*.cpp ${CMAKE_SOURCE_DIR}/verification/*.cpp
-     ${CMAKE_SOURCE_DIR}/validation/*.cpp)
-list(FILTER DEM2D_LIB_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
-add_library(dem2d_lib STATIC ${DEM2D_LIB_SOURCES} ${CMAKE_SOURCE_DIR}/src/core/aligned_heap.cpp)
-target_include_directories(dem2d_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
+# The rest of the program, linked by the executable and the tests: the verification and
+# validation cases, and above them the command line (app/cli), the benchmark (app/bench) and
+# the program's allocator (app/aligned_heap.cpp, which replaces the global operator new and
+# delete, so it is not in the engine a study links). app/main.cpp is the executable's alone.
+file(GLOB_RECURSE DEM2D_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*.cpp
+     ${CMAKE_SOURCE_DIR}/validation/*.cpp ${CMAKE_SOURCE_DIR}/app/cli/*.cpp ${CMAKE_SOURCE_DIR}/app/bench/*.cpp)
+add_library(dem2d_lib STATIC ${DEM2D_LIB_SOURCES} ${CMAKE_SOURCE_DIR}/app/aligned_heap.cpp)
+target_include_directories(dem2d_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/app
   ${HDF5_INCLUDE_DIRS} /usr/include/toml++)
 target_compile_definitions(dem2d_lib PUBLIC DEM2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TOML_EXCEPTIONS=1)
 target_link_libraries(dem2d_lib PUBLIC dem2d_engine Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX
@@ -106,7 +112,7 @@ target_compile_options(dem2d_lib PRIVATE -Wall -Wextra)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/validation/audit/baseline_file.cpp PROPERTIES
   COMPILE_DEFINITIONS "DEM2D_ARCH_NAME=\"${DEM2D_ARCH}\"")
 
-add_executable(dem2d src/cli/main.cpp)
+add_executable(dem2d app/main.cpp)
 # whole archive: the verification cases are found through weak references (all_cases.cpp)
 target_link_libraries(dem2d PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,dem2d_lib>")
 

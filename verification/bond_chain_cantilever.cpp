@@ -36,7 +36,7 @@ double discrete_tip(const BondParams& p, const std::vector<double>& F) {
   return y;  // negative: downward
 }
 
-Result run_load(bool own_weight, double dt_factor) {
+Result run_load(bool own_weight, double dt_factor, const ScenePatchPtr& patch) {
   const int N = 20;
   const double m = rho * pi * r * r;
   BondParams bp;  // Table 5.2, dashpots included
@@ -67,11 +67,7 @@ Result run_load(bool own_weight, double dt_factor) {
   s.time_step.eps = 0.1 * dt_factor;
   StageSpec ramp = stage("load", 25 * T1), hold = stage("hold", 10 * T1);
   const std::string key = own_weight ? "groups.free.gravity" : "groups.tip.gravity";
-  SettingChange ch;
-  ch.key = key;
-  ch.values = {0.0, own_weight ? -g : -P / m};
-  ch.ramp = true;
-  ramp.changes = {ch};
+  ramp.changes = {SettingChange(key, {0.0, own_weight ? -g : -P / m}, true)};
   s.stages = {ramp, hold};
   double sum = 0;
   long long n = 0;
@@ -81,7 +77,7 @@ Result run_load(bool own_weight, double dt_factor) {
     dt = w.dt;
     if (w.t >= t_hold) { sum += w.g.y[std::size_t(N)]; ++n; }
   };
-  const double wall = run_in_memory(s, hook);
+  const double wall = run_in_memory(s, hook, patch);
   // Tolerance 1e-3: the mean over the hold of what the ramp leaves ringing and the geometric
   // non-linearity at a 1 % deflection (1e-4); the two together were 1.4e-4 and 1.9e-4 at dt x 1.
   return Result::compare(own_weight ? "tip_deflection_own_weight" : "tip_deflection_end_load", dt,
@@ -90,7 +86,7 @@ Result run_load(bool own_weight, double dt_factor) {
 }
 
 std::vector<Result> run_case(const Options& opt) {
-  return {run_load(false, opt.dt_factor), run_load(true, opt.dt_factor)};
+  return {run_load(false, opt.dt_factor, opt.patch), run_load(true, opt.dt_factor, opt.patch)};
 }
 
 }  // namespace

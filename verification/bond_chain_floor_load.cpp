@@ -32,11 +32,7 @@ std::vector<Result> run_case(const Options& opt) {
   s.walls = {wall("floor", Vec2(-0.01, 0), Vec2(0.05, 0), table_3_3())};
   s.time_step.eps = 0.1 * opt.dt_factor;
   StageSpec ramp = stage("load", 0.02), hold = stage("hold", 0.01);
-  SettingChange c;
-  c.key = "groups.chain.gravity";
-  c.values = {0.0, -gc};
-  c.ramp = true;
-  ramp.changes = {c};
+  ramp.changes = {SettingChange("groups.chain.gravity", {0.0, -gc}, true)};
   s.stages = {ramp, hold};
   double sum = 0, worst = 0;
   long long k = 0;
@@ -51,7 +47,7 @@ std::vector<Result> run_case(const Options& opt) {
     for (std::size_t q = 0; q < w.wgrain.size(); ++q)
       worst = std::max(worst, std::abs(w.cw.fn[q] - m * gc) / (m * gc));
   };
-  const double wall_s = run_in_memory(s, hook);
+  const double wall_s = run_in_memory(s, hook, opt.patch);
   // the wall's load is what the grains put on it, downward: -force.y over the chain's length
   const double q = -(sum / double(k)) / (n * 2 * rc);
   return {Result::compare("q_u_over_g_c", dt, q / gc, pi * rc * rho / 2, 1e-4, wall_s,

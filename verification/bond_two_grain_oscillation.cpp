@@ -36,7 +36,7 @@ struct Crossings {
 
 struct Mode { const char* name; double w; };
 
-Result run_mode(int mode, double dt_factor) {
+Result run_mode(int mode, double dt_factor, const ScenePatchPtr& patch) {
   const double m = rho * pi * r * r, I = 0.5 * m * r * r;
   BondParams bp;  // Table 5.2
   bp.nu_n = bp.nu_s = 0;
@@ -65,7 +65,7 @@ Result run_mode(int mode, double dt_factor) {
     if (mode == 2) q = w.g.theta[0] - w.g.theta[1];
     cr.add(w.t, q);
   };
-  const double wall = run_in_memory(s, hook);
+  const double wall = run_in_memory(s, hook, patch);
   return Result::compare(fmt::format("period_{}", md.name), s.time_step.dt, cr.period(), T, 1e-3, wall,
                          mode == 0 ? "2 pi sqrt(m / (2 K_Cn))"
                                    : mode == 1 ? "2 pi sqrt(m / (6 K_Cs))" : "2 pi sqrt(I / (2 K_Cr))");
@@ -74,7 +74,7 @@ Result run_mode(int mode, double dt_factor) {
 std::vector<Result> run_case(const Options& opt) {
   // Tolerance: the leapfrog's period error is (w dt)^2 / 24, 4e-5 at 200 steps per period;
   // 1e-3 leaves room for the ladder's coarsest step (4x: 7e-4).
-  return {run_mode(0, opt.dt_factor), run_mode(1, opt.dt_factor), run_mode(2, opt.dt_factor)};
+  return {run_mode(0, opt.dt_factor, opt.patch), run_mode(1, opt.dt_factor, opt.patch), run_mode(2, opt.dt_factor, opt.patch)};
 }
 
 }  // namespace

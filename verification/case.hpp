@@ -2,6 +2,8 @@
 // reference (a formula or a GSL solution), each with a stated tolerance (docs/architecture.md).
 // Cases are named law_case; `dem2d verify` and the Boost.Test suite run the same functions.
 #pragma once
+#include "scene/scene_patch.hpp"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,6 +28,8 @@ struct Result {
 
 struct Options {
   double dt_factor = 1.0;  // the case's default step times this (the sweep ladder)
+  // `dem2d audit --set` / --reading: applied to every scene the case runs (scene/scene_patch.hpp)
+  ScenePatchPtr patch;
 };
 
 struct Case {

@@ -48,10 +48,11 @@ StageSpec stage(const std::string& name, double duration) {
   return st;
 }
 
-double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook) {
+double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook, const ScenePatchPtr& patch) {
   RunOptions opt;
   opt.quiet = true;
   opt.write_file = false;
+  opt.patch = patch;
   Simulation sim(s, opt);
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(hook);

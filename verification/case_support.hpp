@@ -23,7 +23,9 @@ StageSpec stage(const std::string& name, double duration);
 
 // Runs the scene in memory; hook sees the world at every step (observer time: positions,
 // forces and v_k of time t). Returns the wall time [s].
-double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook);
+// patch: the settings of an audit (verify::Options::patch), applied to the scene first.
+double run_in_memory(const Scene& s, const std::function<void(const World&)>& hook,
+                     const ScenePatchPtr& patch = nullptr);
 
 // Velocity of grain k at observer time (mean of the half steps, eq. 2.20).
 double vel_x(const World& w, std::size_t k);

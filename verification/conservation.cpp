@@ -79,7 +79,7 @@ struct EnergyRun {
   long long onsets = 0;         // contact onsets (increments of the number of active contacts)
 };
 
-EnergyRun energy_run(double eps, double duration) {
+EnergyRun energy_run(double eps, double duration, const ScenePatchPtr& patch) {
   const Scene s = gas_scene(eps, true, duration);
   EnergyRun er;
   double e0 = -1, e_quiet = 0, sum_abs = 0, sum_sq = 0;
@@ -100,7 +100,7 @@ EnergyRun energy_run(double eps, double duration) {
     }
     e_quiet = e;
   };
-  er.wall_s = run_in_memory(s, hook);
+  er.wall_s = run_in_memory(s, hook, patch);
   if (er.events > 1) {
     const double n = double(er.events), mean = sum_abs / n;
     er.mean_event_error = mean;
@@ -114,7 +114,7 @@ std::vector<Result> run_case(const Options& opt) {
   const double eps = 0.02 * opt.dt_factor;  // dt = eps sqrt(m_min/kn), thesis eq. 2.27
   const double duration = 0.5;              // 0.2-0.5 m/s in a 20 mm box: ~2500 contact onsets
 
-  const EnergyRun a = energy_run(eps, duration), b = energy_run(0.5 * eps, duration);
+  const EnergyRun a = energy_run(eps, duration, opt.patch), b = energy_run(0.5 * eps, duration, opt.patch);
   // Tolerance 1e-3 (derived): a single contact between the lightest disks, w dt =
   // sqrt(kn/m*) dt = sqrt(2) eps, changes the measured energy of the pair by at most
   // (w dt)^2/4 = 2e-4 of it (the mean-velocity energy exceeds the leapfrog invariant
@@ -168,7 +168,7 @@ std::vector<Result> run_case(const Options& opt) {
     onsets += std::max(0LL, n_active - n_prev);
     n_prev = n_active;
   };
-  const double wall_s = run_in_memory(s, hook);
+  const double wall_s = run_in_memory(s, hook, opt.patch);
   out.push_back(Result::compare("linear_momentum_free_space", dt, perr, 0.0, 1e-12, wall_s,
                                 fmt::format("max |P - P0| / sum m|v|: round-off; {} contact onsets", onsets), true));
   // Tolerance 1e-12 for both (round-off): the pair forces are antisymmetric to the bit

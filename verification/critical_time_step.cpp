@@ -200,7 +200,8 @@ struct Trial {
 
 // Runs the packing at dt for n_steps. ke_limit > 0 ends the run (diverged) once the kinetic
 // energy exceeds ke_limit times its initial value; 0 leaves it to the engine's detection.
-Trial run_packing(double dt, long long n_steps, double ke_limit, Spectrum* spectrum = nullptr) {
+Trial run_packing(double dt, long long n_steps, double ke_limit, const ScenePatchPtr& patch,
+                  Spectrum* spectrum = nullptr) {
   Scene s = packing_scene(dt);
   s.stages = {stage("vibrate", double(n_steps) * dt)};
   Trial tr;
@@ -216,7 +217,7 @@ Trial run_packing(double dt, long long n_steps, double ke_limit, Spectrum* spect
   };
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    run_in_memory(s, hook);
+    run_in_memory(s, hook, patch);
   } catch (const InstabilityError& e) {
     tr.caught = tr.diverged = true;
     tr.message = e.what(); tr.step = e.step; tr.grain = e.grain;
@@ -266,14 +267,14 @@ std::vector<Result> run_case(const Options& opt) {
     // the sweep: one run at f x the limit; stable below, caught above
     const double dt = f * dtc;
     const std::string q = fmt::format("{}_at_{}x_limit", f < 1 ? "stable" : "caught", f);
-    out.push_back(f < 1 ? stable_row(q, dt, run_packing(dt, stable_steps, 0.0))
-                        : caught_row(q, dt, run_packing(dt, unstable_steps, 0.0)));
+    out.push_back(f < 1 ? stable_row(q, dt, run_packing(dt, stable_steps, 0.0, opt.patch))
+                        : caught_row(q, dt, run_packing(dt, unstable_steps, 0.0, opt.patch)));
     return out;
   }
 
   // 1. the spectrum of the live network, at the start of a stable run
   Spectrum sp;
-  const Trial below = run_packing(0.95 * dtc, stable_steps, 0.0, &sp);
+  const Trial below = run_packing(0.95 * dtc, stable_steps, 0.0, opt.patch, &sp);
   const double dt_net = 2.0 / std::sqrt(sp.w2_max);
   // Tolerance 1 %: the frame of fixed disks clamps the co-rotating mode at the boundary, so
   // the top mode is a half sine over the 20 x 20 mobile disks, w^2 = 24 kt/m (1 - a^2 q^2 / 8)
@@ -294,7 +295,7 @@ std::vector<Result> run_case(const Options& opt) {
   double lo = 0.9 * dtc, hi = 1.1 * dtc, bis_wall = 0;
   for (int it = 0; it < 12; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const Trial t = run_packing(mid, 6000, 100.0);
+    const Trial t = run_packing(mid, 6000, 100.0, opt.patch);
     bis_wall += t.wall_s;
     (t.diverged ? hi : lo) = mid;
   }
@@ -311,7 +312,7 @@ std::vector<Result> run_case(const Options& opt) {
 
   // 3. just below and just above the engine's limit
   out.push_back(stable_row("stable_at_0.95x_limit", 0.95 * dtc, below));
-  const Trial above = run_packing(1.05 * dtc, unstable_steps, 0.0);
+  const Trial above = run_packing(1.05 * dtc, unstable_steps, 0.0, opt.patch);
   out.push_back(caught_row("caught_at_1.05x_limit", 1.05 * dtc, above));
   return out;
 }

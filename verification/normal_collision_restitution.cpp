@@ -16,7 +16,7 @@ namespace {
 struct Outcome { double e, tc, momentum_error, wall_s, dt; };
 
 // Two disks (or one disk and a wall when r2 == 0) approaching at relative speed v0 = 0.1 m/s.
-Outcome collide(double r1, double r2, double zeta, bool clip, double dt_factor, Restitution& ref) {
+Outcome collide(double r1, double r2, double zeta, bool clip, double dt_factor, Restitution& ref, const ScenePatchPtr& patch) {
   const double rho = 2600, kn = 1.2e7, v0 = 0.1;
   const double m1 = rho * pi * r1 * r1, m2 = r2 > 0 ? rho * pi * r2 * r2 : 0.0;
   const double ms = r2 > 0 ? m1 * m2 / (m1 + m2) : m1;
@@ -59,7 +59,7 @@ Outcome collide(double r1, double r2, double zeta, bool clip, double dt_factor, 
     prev_delta = delta; prev_t = w.t; prev_f = f;
   };
   Outcome o{};
-  o.wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook, patch);
   o.dt = s.time_step.dt;
   o.e = last_rel / v0;
   o.tc = t_out - t_in;
@@ -76,7 +76,7 @@ std::vector<Result> run_case(const Options& opt) {
       if (!clip && zeta >= 1.0) continue;  // the unclipped formula holds for zeta < 1
       for (const auto& pr : pairs) {
         Restitution ref{};
-        const Outcome o = collide(pr.r1, pr.r2, zeta, clip, opt.dt_factor, ref);
+        const Outcome o = collide(pr.r1, pr.r2, zeta, clip, opt.dt_factor, ref, opt.patch);
         const std::string tag = fmt::format("{}_{}_zeta{}", clip ? "clipped" : "unclipped", pr.name, zeta);
         // Tolerance: the leapfrog velocity estimate of eq. 2.20 makes the damping force first
         // order in dt, so e and t_c carry errors of about C dt/t_c with C <= 4 over these

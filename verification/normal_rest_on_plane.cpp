@@ -32,7 +32,7 @@ struct Outcome {
 };
 
 // half_step_start: give v_{-1/2} = +g dt/2 (a disk at rest at t = 0); false: v_{-1/2} = 0.
-Outcome rest(double r, double dt_factor, bool half_step_start) {
+Outcome rest(double r, double dt_factor, bool half_step_start, const ScenePatchPtr& patch) {
   const ContactParams c = table_3_2();
   const double rho = 2600.0, kn = c.normal.kn, nu = c.normal.nu_n;
   const double m = rho * pi * r * r;
@@ -81,7 +81,7 @@ Outcome rest(double r, double dt_factor, bool half_step_start) {
       }
     }
   };
-  o.wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook, patch);
   return o;
 }
 
@@ -89,7 +89,7 @@ std::vector<Result> run_case(const Options& opt) {
   std::vector<Result> out;
   const double eps0 = 0.02;  // w0 dt at the default step
   for (double r : {2e-3, 1e-3}) {
-    const Outcome o = rest(r, opt.dt_factor, true);
+    const Outcome o = rest(r, opt.dt_factor, true, opt.patch);
     const double zeta = o.zeta;
     const std::string tag = fmt::format("r{:g}mm", r * 1e3);
     // Tolerance: the leading error of the leapfrog on an oscillator is its phase lag,
@@ -117,7 +117,7 @@ std::vector<Result> run_case(const Options& opt) {
       // v_{-1/2} = 0, the disk starts at -g dt/2 instead of 0, which adds
       // (g dt/2)/w exp(-beta t) sin(wt) to Dn: a first-order error of relative size
       // (w0^2 dt / 2w) max_t exp(-beta t) sin(wt), the maximum at wt = atan(w/beta).
-      const Outcome v0 = rest(r, opt.dt_factor, false);
+      const Outcome v0 = rest(r, opt.dt_factor, false, opt.patch);
       const double ts = std::atan(v0.w / v0.beta) / v0.w;
       const double ref = v0.w0 * v0.w0 * v0.dt / (2 * v0.w) * std::exp(-v0.beta * ts) * std::sin(v0.w * ts);
       // Tolerance 5 %: the second-order error of the half-step start (<= 2e-4, above) is 2 %

@@ -88,7 +88,7 @@ struct RollingLiteralSign {
 };
 
 Trace release(double beta, TangentialLawKind law, RollingLawKind rolling, double t0, double t1,
-              double dt_factor, double kr_factor = 1.0, bool literal = false) {
+              double dt_factor, const ScenePatchPtr& patch, double kr_factor = 1.0, bool literal = false) {
   ContactParams c = table_3_2();
   c.rolling.stiffness = kr_factor;
   Scene s = base_scene(c);
@@ -153,7 +153,7 @@ Trace release(double beta, TangentialLawKind law, RollingLawKind rolling, double
       });
     tr.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   } else {
-    tr.wall_s = run_in_memory(s, hook);
+    tr.wall_s = run_in_memory(s, hook, patch);
   }
   tr.accel = fa.slope();
   tr.ang_accel = fw.slope();
@@ -191,7 +191,7 @@ std::vector<Result> run_case(const Options& opt) {
       const double b = deg(bdeg);
       // window 10-50 ms: the tangential spring transient (decay time ~ 1/(zeta w) ~ 0.7 ms
       // for a rolling disk, w = sqrt(3 ks/m), zeta = 0.05) is gone by 10 ms
-      const Trace tr = release(b, law, RollingLawKind::none, 0.01, 0.05, opt.dt_factor);
+      const Trace tr = release(b, law, RollingLawKind::none, 0.01, 0.05, opt.dt_factor, opt.patch);
       const std::string tag = fmt::format("{}_beta{}", law_name(law), bdeg);
       const bool rolls = std::tan(b) <= 3.0 * mu_s;
       // Tolerance: the forces are constant once the spring has settled, and the leapfrog is
@@ -239,7 +239,7 @@ std::vector<Result> run_case(const Options& opt) {
     // plastically, and must then stop for good.
     for (double f : {0.5, 0.9}) {
       const double b = f * b_star;
-      const Trace tr = release(b, law, RollingLawKind::shifted_normal, 0.5, 1.5, opt.dt_factor);
+      const Trace tr = release(b, law, RollingLawKind::shifted_normal, 0.5, 1.5, opt.dt_factor, opt.patch);
       const std::string tag = fmt::format("{}_{}xthreshold", law_name(law), f);
       const std::string at = fmt::format(", beta = {:.4f} deg = {} x beta* ({:.4f} deg)", b * 180 / pi, f,
                                          b_star * 180 / pi);
@@ -269,7 +269,7 @@ std::vector<Result> run_case(const Options& opt) {
       // rolling spring ten times softer and stiffer (k_r-independence)
       for (double kr : {1.0, 0.1, 10.0}) {
         if (kr != 1.0 && (law != TangentialLawKind::stick_slip || f != 2.0)) continue;
-        const Trace tr = release(b, law, RollingLawKind::shifted_normal, 0.02, 0.2, opt.dt_factor, kr);
+        const Trace tr = release(b, law, RollingLawKind::shifted_normal, 0.02, 0.2, opt.dt_factor, opt.patch, kr);
         const std::string tag = fmt::format("{}_beta{:.4f}{}", law_name(law), b * 180 / pi,
                                             kr == 1.0 ? std::string() : fmt::format("_kr{}", kr));
         const double lr = lambda_on_incline(b) / radius;
@@ -289,7 +289,7 @@ std::vector<Result> run_case(const Options& opt) {
   {
     const double b = 0.5 * b_star;
     const Trace tr = release(b, TangentialLawKind::stick_slip, RollingLawKind::shifted_normal, 0.5, 1.5,
-                             opt.dt_factor, 1.0, true);
+                             opt.dt_factor, opt.patch, 1.0, true);
     const double dn = mass() * g_acc * std::cos(b) / c.normal.kn;
     const double kick = lambda_on_incline(b) * c.normal.kn * dn * tr.dt / (0.5 * mass() * radius * radius);
     // chatter: the spin jumps by about one torque kick lambda Fn dt / I each step; at rest it

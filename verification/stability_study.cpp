@@ -6,6 +6,7 @@
 // The engine's own stability guard is the overlap / finiteness check of world/step.hpp,
 // which makes Simulation::run throw InstabilityError (run/simulation.cpp, fail_unstable).
 #include "verification/stability_study.hpp"
+#include "core/build_info.hpp"
 #include "neighbour/all_pairs.hpp"
 #include "verification/case_support.hpp"
 #include "verification/restitution_reference.hpp"
@@ -1089,7 +1090,7 @@ void write_stability_report(const std::string& dir) {
                     "{:.1f} s on this machine. Every row is a real run of the engine (in memory, through "
                     "`Simulation` as `dem2d run` uses it, except section 3 which steps the world directly to time "
                     "the two neighbour searches).\n\n",
-                    DEM2D_GIT_COMMIT, n, unexpected, total);
+                    build_commit(), n, unexpected, total);
   md << "Conventions. Thesis parameters (Table 3.2): kn = 1.2e7 N/m, ks = 9.6e6 N/m, nu_n = 41.38 kg/s, "
         "nu_s = 33.10 kg/s, mu_s = 0.5, mu_k = 0.45, rho = 2600 kg/m^3 (per metre of thickness; disks, "
         "m = rho pi r^2). dt = eps sqrt(m_min/kn) (thesis eq. 2.27). dt_crit is the engine's single-contact "

@@ -23,7 +23,7 @@
 
 namespace dem2d::verify {
 
-InclineRun incline_run(double dt_factor, double hold_s) {
+InclineRun incline_run(double dt_factor, double hold_s, const ScenePatchPtr& patch) {
   const ContactParams c = table_3_2();
   InclineRun o;
   const double rho = o.rho, r = o.r, g = o.g, omega = o.omega;
@@ -62,14 +62,14 @@ InclineRun incline_run(double dt_factor, double hold_s) {
     o.rows.push_back({w.t, pl.angle, touching ? w.cw.ft[0] : 0.0, touching ? w.cw.fn[0] : 0.0,
                       vel_x(w, 0) * t_hat.x() + vel_y(w, 0) * t_hat.y(), touching && w.cw.slip[0] != 0});
   };
-  o.wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook, patch);
   return o;
 }
 
 namespace {
 
 std::vector<Result> run_case(const Options& opt) {
-  const InclineRun run = incline_run(opt.dt_factor);
+  const InclineRun run = incline_run(opt.dt_factor, 0.06, opt.patch);
   const double r = run.r, g = run.g, omega = run.omega;
   const double mu_s = run.mu_s, mu_k = run.mu_k, m = run.m, P = run.P;
   const std::vector<InclineRow>& rows = run.rows;

@@ -4,6 +4,7 @@
 // verification case tangential_incline_onset and the laws study both run it through
 // incline_run.
 #pragma once
+#include "scene/scene_patch.hpp"
 #include <vector>
 
 namespace dem2d::verify {
@@ -21,6 +22,6 @@ struct InclineRun {
 };
 
 // hold_s: how long the plate is held at tan(beta) = mu_s (the case: 0.06 s).
-InclineRun incline_run(double dt_factor, double hold_s = 0.06);
+InclineRun incline_run(double dt_factor, double hold_s = 0.06, const ScenePatchPtr& patch = nullptr);
 
 }  // namespace dem2d::verify

@@ -64,7 +64,7 @@ Scene tray_scene(TangentialLawKind law, double dt_factor, const TrayGeometry& ge
 }
 
 TrayRun tray_run(TangentialLawKind law, double dt_factor, const TrayGeometry& geo, double hold_time,
-                 std::size_t bin_steps) {
+                 std::size_t bin_steps, const ScenePatchPtr& patch) {
   const double r = geo.r;
   const Scene s = tray_scene(law, dt_factor, geo, hold_time);
   TrayRun o;
@@ -98,7 +98,7 @@ TrayRun tray_run(TangentialLawKind law, double dt_factor, const TrayGeometry& ge
       o.fn_gg.add(w.t, fn_gg);
     }
   };
-  o.wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook, patch);
   if (bin_steps > 0) { o.height.finish(); o.ft_gg.finish(); o.fn_gg.finish(); }
   o.ft_gg_end = ft_hist.back().second;
   // constancy of the grain-grain tangential force over the last second
@@ -123,7 +123,7 @@ std::vector<Result> run_case(const Options& opt) {
     // Coulomb's creep speed scales with dt (header): 8 s / dt_factor, where it needs 2.9 s /
     // dt_factor. The others are run for the 3 s of the thesis's Fig. 3.11.
     const double hold = law.kind == TangentialLawKind::coulomb ? 8.0 / opt.dt_factor : 3.0;
-    const TrayRun o = tray_run(law.kind, opt.dt_factor, geo, hold);
+    const TrayRun o = tray_run(law.kind, opt.dt_factor, geo, hold, 0, opt.patch);
     // Fall fraction: 0 at the start, 1 when grain 1 touches the floor (y1 = r).
     const double frac = (r + dy0 - o.y_end) / dy0;
     const std::string tb = o.t_bottom >= 0 ? fmt::format("bottom reached at t = {:.4g} s", o.t_bottom) : "bottom not reached";

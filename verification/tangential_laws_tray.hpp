@@ -3,6 +3,7 @@
 // what is recorded of it. The verification case tangential_laws_tray and the laws study
 // both run it through tray_run (the choice of e is argued in tangential_laws_tray.cpp).
 #pragma once
+#include "scene/scene_patch.hpp"
 #include "scene/scene.hpp"
 #include "verification/binned_series.hpp"
 
@@ -33,6 +34,6 @@ Scene tray_scene(TangentialLawKind law, double dt_factor, const TrayGeometry& ge
 
 // Runs it; bin_steps > 0 also keeps the series, one bin per bin_steps steps.
 TrayRun tray_run(TangentialLawKind law, double dt_factor, const TrayGeometry& geo, double hold_time,
-                 std::size_t bin_steps = 0);
+                 std::size_t bin_steps = 0, const ScenePatchPtr& patch = nullptr);
 
 }  // namespace dem2d::verify

@@ -24,7 +24,7 @@
 
 namespace dem2d::verify {
 
-DrivenGrainRun driven_grain_run(double dt_factor, double teeth) {
+DrivenGrainRun driven_grain_run(double dt_factor, double teeth, const ScenePatchPtr& patch) {
   const ContactParams c = table_3_2();
   DrivenGrainRun o;
   const double rho = o.rho, r = o.r, g = o.g, V = o.V;
@@ -62,14 +62,14 @@ DrivenGrainRun driven_grain_run(double dt_factor, double teeth) {
     o.ds.push_back(touching && !w.cw.ds.empty() ? w.cw.ds[0] : 0.0);
     o.slip.push_back(touching ? char(w.cw.slip[0]) : 0);
   };
-  o.wall_s = run_in_memory(s, hook);
+  o.wall_s = run_in_memory(s, hook, patch);
   return o;
 }
 
 namespace {
 
 std::vector<Result> run_case(const Options& opt) {
-  const DrivenGrainRun run = driven_grain_run(opt.dt_factor);
+  const DrivenGrainRun run = driven_grain_run(opt.dt_factor, 20.5, opt.patch);
   const double V = run.V, ks = run.ks, nu_s = run.nu_s, mu_s = run.mu_s, mu_k = run.mu_k, Fn = run.Fn;
   const double x_first = run.x_first, period_ref = run.period_ref, period_law = run.period_law;
   const std::vector<double>& x = run.x;

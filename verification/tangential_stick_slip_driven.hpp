@@ -3,6 +3,7 @@
 // at V = 1e-5 m/s, stick-slip law (thesis eq. 3.5-3.8). The verification case
 // tangential_stick_slip_driven and the laws study both run it through this function.
 #pragma once
+#include "scene/scene_patch.hpp"
 #include <vector>
 
 namespace dem2d::verify {
@@ -23,6 +24,6 @@ struct DrivenGrainRun {
 };
 
 // Runs the first rise and `teeth` teeth of the law's period (the case: 20.5).
-DrivenGrainRun driven_grain_run(double dt_factor, double teeth = 20.5);
+DrivenGrainRun driven_grain_run(double dt_factor, double teeth = 20.5, const ScenePatchPtr& patch = nullptr);
 
 }  // namespace dem2d::verify

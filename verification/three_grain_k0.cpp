@@ -256,7 +256,7 @@ Run simulate(const CycleOptions& o) {
       run.trace.push_back(measure_contacts(w.contact_records(false)));
     }
   };
-  run.wall_s = run_in_memory(s, hook);
+  run.wall_s = run_in_memory(s, hook, o.patch);
   return run;
 }
 
@@ -292,6 +292,7 @@ std::vector<Result> run_case(const Options& opt) {
     ro.dt_factor = opt.dt_factor;
     ro.max_speed = vmax;
     ro.stage_s = stage_s;
+    ro.patch = opt.patch;
     const Run run = simulate(ro);
     const auto ref = reference_path(table_3_3(), mu);
     if (run.points.size() != path.size()) {

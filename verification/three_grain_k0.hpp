@@ -4,6 +4,7 @@
 // path). The verification case three_grain_k0 and the three_grains study both use these
 // (the choices where the thesis is silent are argued in three_grain_k0.cpp).
 #pragma once
+#include "scene/scene_patch.hpp"
 #include "contact/contact_params.hpp"
 #include "core/contact_record.hpp"
 #include "core/grains.hpp"
@@ -46,6 +47,7 @@ struct CycleOptions {
   double stage_s = 0.025;    // each 10 kPa stage; the confinement twice that
   long long trace_every = 0; // > 0: also the plate stress and the contacts every n steps
   bool keep_states = false;  // the grains, walls and contacts at the end of every stage
+  ScenePatchPtr patch;       // an audit's or a study's settings (scene/scene_patch.hpp)
 };
 struct State {
   Grains grains;

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "core/build_info.hpp"
 #include "scene/scene_patch.hpp"
 #include "core/fnv1a.hpp"
 #include "run/checkpoint_checksum.hpp"
@@ -33,8 +34,8 @@ void install_signal_handlers() {
 bool stop_requested() { return g_stop.load(); }
 
 Simulation::Simulation(Scene scene, RunOptions opt) : scene_(std::move(scene)), opt_(std::move(opt)) {
-  // `dem2d audit --set`: a change installed for every scene built in code (scene/scene_patch.hpp)
-  apply_installed_scene_patch(scene_);
+  // a reading or `dem2d audit --set` for a scene built in code (scene/scene_patch.hpp)
+  if (opt_.patch) opt_.patch->apply(scene_);
   world_ = build_world(scene_, &report_);
   probes_ = make_probes(scene_, world_);
   inputs_hash_ = inputs_hash();
@@ -71,8 +72,8 @@ void Simulation::open_output(bool fresh) {
     out_ = h5::File::create(opt_.out_file);
     auto& f = *out_;
     f.set_attr("/", "program", std::string("dem2d"));
-    f.set_attr("/", "version", std::string(DEM2D_VERSION));
-    f.set_attr("/", "git_commit", std::string(DEM2D_GIT_COMMIT));
+    f.set_attr("/", "version", std::string(build_version()));
+    f.set_attr("/", "git_commit", std::string(build_commit()));
     f.set_attr("/", "scene_file", scene_.source_file);
     f.set_attr("/", "scene_text", opt_.scene_text);
     std::string ov;
@@ -657,11 +658,9 @@ void Simulation::start_ramps(const StageSpec& st) {
   for (const auto& ch : st.changes) {
     if (!ch.ramp) continue;
     Vec2 v = w.gravity;
-    const std::string pre = "groups.";
-    if (ch.key != "gravity" && !w.body_ax.empty()) {
-      const std::string name = ch.key.substr(pre.size(), ch.key.size() - pre.size() - std::string(".gravity").size());
+    if (ch.target.scope == SettingScope::group && !w.body_ax.empty()) {
       for (std::size_t gi = 0; gi < scene_.groups.size(); ++gi)
-        if (scene_.groups[gi].name == name)
+        if (scene_.groups[gi].name == ch.target.name)
           for (std::size_t k = 0; k < w.n_grains(); ++k)
             if (w.g.group[k] == index_t(gi)) { v = Vec2(w.body_ax[k], w.body_ay[k]); break; }
     }
@@ -944,7 +943,7 @@ void Simulation::check_guards() {
 RunSummary Simulation::run(const StepHook& hook) {
   RunSummary sum;
   if (!opt_.quiet) {
-    fmt::print(stderr, "dem2d {}: {} grains, {} walls, {} stages; neighbour search: {}\n", DEM2D_VERSION,
+    fmt::print(stderr, "dem2d {}: {} grains, {} walls, {} stages; neighbour search: {}\n", build_version(),
                world_.n_grains(), world_.walls.size(), scene_.stages.size(), report_.neighbour);
     const double ratio = world_.dt / report_.time_step.dt_critical;
     fmt::print(stderr, "dt = {:.6g} s = {:.3g} x the scheme's single-contact critical step {:.6g} s ({})\n", world_.dt,

@@ -5,6 +5,7 @@
 #include "run/output_file.hpp"
 #include "run/probes.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_patch.hpp"
 #include "world/build_world.hpp"
 #include "world/world.hpp"
 #include <cstdint>
@@ -30,6 +31,9 @@ struct RunOptions {
   // moves more than this fraction of the smallest radius in one step stops the run.
   double max_step_move_fraction = 0.5;
   long long guard_every = 64;     // steps between the guards' checks
+  // Settings applied to the scene before the world is built (a reading, `audit --set`;
+  // scene/scene_patch.hpp); null: the scene as given.
+  ScenePatchPtr patch;
 };
 
 struct RunSummary {

@@ -199,7 +199,7 @@ void validate(const Recipe& r) {
        "mu_k", r.contact.tangential.mu_k, "in [0, mu_s]");
 }
 
-Prepared compress_isotropic(const Recipe& rc, bool progress) {
+Prepared compress_isotropic(const Recipe& rc, bool progress, const ScenePatchPtr& patch) {
   validate(rc);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -219,6 +219,7 @@ Prepared compress_isotropic(const Recipe& rc, bool progress) {
   RunOptions ro;
   ro.quiet = true;
   ro.write_file = false;
+  ro.patch = patch;
   Simulation sim(std::move(scene), ro);
   World& w = sim.world();
   const double alpha = servo_gain(rc.contact, w.dt);  // dt is known once the world is built

@@ -9,6 +9,7 @@
 #include "core/contact_record.hpp"
 #include "core/grains.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_patch.hpp"
 #include "walls/wall.hpp"
 #include <string>
 #include <vector>
@@ -86,7 +87,9 @@ struct Prepared {
 // figures (porosity, void ratio, coordination, steps, times).
 // Deterministic: the same recipe gives the same bits on any thread count.
 // Throws InputError for a bad recipe or when max_time passes before equilibrium.
-Prepared compress_isotropic(const Recipe& r, bool progress = true);
+// patch: the run's reading or --set, applied to the compression's scene as to every scene of
+// the run (scene/scene_patch.hpp).
+Prepared compress_isotropic(const Recipe& r, bool progress = true, const ScenePatchPtr& patch = nullptr);
 
 // Index of each wall in Prepared::walls.
 enum BoxWall { wall_left = 0, wall_right = 1, wall_bottom = 2, wall_top = 3 };

@@ -1,4 +1,5 @@
 #include "sample/sample_file.hpp"
+#include "core/build_info.hpp"
 
 #include "contact/contact_param_table.hpp"
 #include "io/h5_file.hpp"
@@ -153,8 +154,8 @@ void save_sample(const std::string& path, const Prepared& p) {
   {
     auto f = h5::File::create(path);
     f.set_attr("/", "program", "dem2d");
-    f.set_attr("/", "version", std::string(DEM2D_VERSION));
-    f.set_attr("/", "git_commit", std::string(DEM2D_GIT_COMMIT));
+    f.set_attr("/", "version", std::string(build_version()));
+    f.set_attr("/", "git_commit", std::string(build_commit()));
     f.set_attr("/", "file_kind", "sample");
     f.set_attr("/", "n_grains", (long long)n);
 

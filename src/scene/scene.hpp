@@ -5,6 +5,7 @@
 #include "contact/contact_params.hpp"
 #include "contact/law_kinds.hpp"
 #include "core/types.hpp"
+#include "scene/setting_target.hpp"
 #include <map>
 #include <optional>
 #include <string>
@@ -105,10 +106,15 @@ struct BondsSpec {
   bool present() const { return !list.empty() || !chains.empty(); }
 };
 
-// A change applied when a stage starts. `key` uses the scene-file path, for example
-// "materials.sand.mu_s", "walls.plate.omega", "walls.left.servo.target_stress", "gravity".
+// A change applied when a stage starts. The key is the scene-file path, for example
+// "materials.sand.mu_s", "walls.plate.omega", "walls.left.servo.target_stress", "gravity",
+// read once into its target when the change is made (scene/setting_target.hpp); the scene
+// reader checks it against the scene, world/build_world.cpp applies it.
 struct SettingChange {
-  std::string key;
+  SettingChange() = default;
+  SettingChange(const std::string& key, std::vector<double> values, bool ramp = false);
+  const std::string& key() const { return target.key; }
+  SettingTarget target;
   std::vector<double> values;  // one number, or two for a vector
   // Gravity only: the value moves linearly from what it is at the stage's start to `values`
   // over the stage's duration (the chain's g_c raised gradually, thesis 5.5.2).

@@ -72,17 +72,6 @@ bool assign(T& dst, T v) {
   return changed;
 }
 
-struct Installed {
-  std::mutex m;
-  std::vector<SceneSetting> settings;
-  std::vector<SceneSettingUse> use;
-  bool active = false;
-};
-Installed& installed() {
-  static Installed i;
-  return i;
-}
-
 }  // namespace
 
 SceneSetting parse_scene_setting(const std::string& text) {
@@ -99,19 +88,13 @@ SceneSetting parse_scene_setting(const std::string& text) {
   s.value = trim(text.substr(eq + 1));
   if (s.value.size() >= 2 && s.value.front() == '"' && s.value.back() == '"') s.value = s.value.substr(1, s.value.size() - 2);
   if (s.key.empty() || s.value.empty()) bad(text, "expected key=value with both sides given");
-  for (std::size_t b = 0;;) {
-    const auto d = s.key.find('.', b);
-    s.path.push_back(s.key.substr(b, d == std::string::npos ? std::string::npos : d - b));
-    if (d == std::string::npos) break;
-    b = d + 1;
-  }
-  const auto& p = s.path;
-  for (const auto& part : p)
-    if (part.empty()) bad(text, fmt::format("key '{}' has an empty part between dots", s.key));
+  s.target = parse_setting_target(s.key, fmt::format("--set '{}'", text));
+  const auto& t = s.target;
+  const auto& p = t.path;
   const std::string forms =
       "model.tangential, model.rolling, model.rolling_lever, model.clip_normal, materials.NAME.density, "
       "materials.NAME.<contact key>, walls.NAME.<contact key>, time_step.eps, time_step.dt (NAME may be *)";
-  if (p[0] == "model") {
+  if (p[0] == "model") {  // model.<key>, exactly two parts
     const std::vector<std::string> keys = {"tangential", "rolling", "rolling_lever", "clip_normal"};
     if (p.size() != 2 || std::find(keys.begin(), keys.end(), p[1]) == keys.end())
       bad(text, fmt::format("key '{}': expected model.{}{}", s.key, join_words(keys),
@@ -138,7 +121,7 @@ SceneSetting parse_scene_setting(const std::string& text) {
       if (!(s.number > 0)) bad(text, fmt::format("key '{}' = {}: expected a positive density in kg/m^3", s.key, s.value));
       return s;
     }
-    const ContactParamRow* row = find_contact_param(p[2]);
+    const ContactParamRow* row = t.row;
     if (!row) bad(text, fmt::format("key '{}': no contact key '{}'; expected one of {}{}", s.key, p[2], join_words(keys),
                                     hint_for(p[2], keys)));
     s.number = parse_contact_value(s, *row);
@@ -160,48 +143,53 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
   for (const auto& s : settings) {
     SceneSettingUse u;
     u.text = s.text;
-    const auto& p = s.path;
+    const SettingTarget& t = s.target;
     bool matched = false, changed = false, kept = false;
     auto own = [&](const std::string& key) {
       const bool o = std::find(sc.own_keys.begin(), sc.own_keys.end(), key) != sc.own_keys.end();
       kept = kept || o;
       return o;
     };
-    if (p[0] == "model" && own("model." + p[1])) {
-      matched = true;
-    } else if (p[0] == "time_step" && (own("time_step.eps") || own("time_step.dt"))) {
-      matched = true;
-    } else if (p[0] == "model") {
-      matched = true;
-      if (p[1] == "tangential") changed = assign(sc.tangential, static_cast<TangentialLawKind>(s.kind));
-      if (p[1] == "rolling") changed = assign(sc.rolling, static_cast<RollingLawKind>(s.kind));
-      if (p[1] == "rolling_lever") changed = assign(sc.rolling_lever, static_cast<RollingLeverKind>(s.kind));
-      if (p[1] == "clip_normal") changed = assign(sc.clip_normal, s.kind != 0);
-    } else if (p[0] == "materials") {
-      for (auto& m : sc.materials) {
-        if (p[1] != "*" && p[1] != m.name) continue;
+    switch (t.scope) {
+      case SettingScope::model:
         matched = true;
-        if (own("materials." + m.name + "." + p[2])) continue;
-        if (p[2] == "density") changed |= assign(m.density, s.number);
-        else changed |= assign(find_contact_param(p[2])->ref(m.contact), s.number);
-      }
-    } else if (p[0] == "walls") {
-      for (auto& w : sc.walls) {
-        if (p[1] != "*" && p[1] != w.name) continue;
+        if (own("model." + t.field)) break;
+        if (t.field == "tangential") changed = assign(sc.tangential, static_cast<TangentialLawKind>(s.kind));
+        if (t.field == "rolling") changed = assign(sc.rolling, static_cast<RollingLawKind>(s.kind));
+        if (t.field == "rolling_lever") changed = assign(sc.rolling_lever, static_cast<RollingLeverKind>(s.kind));
+        if (t.field == "clip_normal") changed = assign(sc.clip_normal, s.kind != 0);
+        break;
+      case SettingScope::material:
+        for (auto& m : sc.materials) {
+          if (!t.names(m.name)) continue;
+          matched = true;
+          if (own("materials." + m.name + "." + t.field)) continue;
+          if (t.field == "density") changed |= assign(m.density, s.number);
+          else changed |= assign(t.row->ref(m.contact), s.number);
+        }
+        break;
+      case SettingScope::wall:
+        for (auto& w : sc.walls) {
+          if (!t.names(w.name)) continue;
+          matched = true;
+          if (own("walls." + w.name + "." + t.field)) continue;
+          changed |= assign(t.row->ref(w.contact), s.number);
+        }
+        break;
+      case SettingScope::time_step:
         matched = true;
-        if (own("walls." + w.name + "." + p[2])) continue;
-        changed |= assign(find_contact_param(p[2])->ref(w.contact), s.number);
-      }
-    } else if (p[0] == "time_step") {
-      matched = true;
-      // dt and eps exclude each other, as in a scene file: the one set wins.
-      if (p[1] == "eps") {
-        changed = sc.time_step.dt != 0.0 || sc.time_step.eps != s.number;
-        sc.time_step.dt = 0.0;
-        sc.time_step.eps = s.number;
-      } else {
-        changed = assign(sc.time_step.dt, s.number);
-      }
+        if (own("time_step.eps") || own("time_step.dt")) break;
+        // dt and eps exclude each other, as in a scene file: the one set wins.
+        if (t.field == "eps") {
+          changed = sc.time_step.dt != 0.0 || sc.time_step.eps != s.number;
+          sc.time_step.dt = 0.0;
+          sc.time_step.eps = s.number;
+        } else {
+          changed = assign(sc.time_step.dt, s.number);
+        }
+        break;
+      default:
+        break;  // parse_scene_setting lets no other scope through
     }
     u.matched = matched;
     u.changed = changed;
@@ -211,46 +199,35 @@ std::vector<SceneSettingUse> apply_scene_settings(Scene& sc, const std::vector<S
   return use;
 }
 
-ScenePatchScope::ScenePatchScope(std::vector<SceneSetting> settings) {
-  auto& in = installed();
-  std::lock_guard<std::mutex> lock(in.m);
-  if (in.active) throw std::logic_error("ScenePatchScope: a scope is already installed");
-  in.settings = std::move(settings);
-  in.use.clear();
-  for (const auto& s : in.settings) in.use.push_back({s.text, 0, 0, 0});
-  in.active = true;
+ScenePatch::ScenePatch(std::vector<SceneSetting> settings) : settings_(std::move(settings)) {
+  for (const auto& s : settings_) use_.push_back({s.text, 0, 0, 0});
 }
 
-ScenePatchScope::~ScenePatchScope() {
-  auto& in = installed();
-  std::lock_guard<std::mutex> lock(in.m);
-  in.settings.clear();
-  in.use.clear();
-  in.active = false;
+std::shared_ptr<const ScenePatch> ScenePatch::from_texts(const std::vector<std::string>& texts) {
+  std::vector<SceneSetting> parsed;
+  for (const auto& t : texts) parsed.push_back(parse_scene_setting(t));
+  return std::make_shared<const ScenePatch>(std::move(parsed));
 }
 
-std::vector<SceneSettingUse> ScenePatchScope::usage() {
-  auto& in = installed();
-  std::lock_guard<std::mutex> lock(in.m);
-  return in.use;
-}
-
-void ScenePatchScope::reset_usage() {
-  auto& in = installed();
-  std::lock_guard<std::mutex> lock(in.m);
-  for (auto& u : in.use) u.matched = u.changed = u.kept = 0;
-}
-
-void apply_installed_scene_patch(Scene& s) {
-  auto& in = installed();
-  std::lock_guard<std::mutex> lock(in.m);
-  if (!in.active || in.settings.empty()) return;
-  const auto use = apply_scene_settings(s, in.settings);
+void ScenePatch::apply(Scene& s) const {
+  if (settings_.empty()) return;
+  const auto use = apply_scene_settings(s, settings_);
+  std::lock_guard<std::mutex> lock(m_);
   for (std::size_t k = 0; k < use.size(); ++k) {
-    in.use[k].matched += use[k].matched;
-    in.use[k].changed += use[k].changed;
-    in.use[k].kept += use[k].kept;
+    use_[k].matched += use[k].matched;
+    use_[k].changed += use[k].changed;
+    use_[k].kept += use[k].kept;
   }
+}
+
+std::vector<SceneSettingUse> ScenePatch::usage() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return use_;
+}
+
+void ScenePatch::reset_usage() const {
+  std::lock_guard<std::mutex> lock(m_);
+  for (auto& u : use_) u.matched = u.changed = u.kept = 0;
 }
 
 }  // namespace dem2d

@@ -2,9 +2,9 @@
 // sample preparation), where no TOML text exists for `--set` to act on: `dem2d audit --set
 // model.rolling=none` reruns every case and study with the change. A patch is parsed and
 // checked once (a bad key or value is an InputError naming the key, the value and what was
-// expected), then installed for a scope: every Simulation built while a ScenePatchScope lives
-// applies it to its scene before building the world (run/simulation.cpp). Outside a scope
-// nothing is applied, and a scene pays nothing for it.
+// expected), and travels with the options of what runs (a ScenePatch below): a Simulation
+// given one applies it to its scene before building the world (run/simulation.cpp). There is
+// no process-wide patch.
 //
 // Keys (the words of docs/scenes.md; NAME may be * for every material or wall):
 //   model.tangential, model.rolling, model.rolling_lever, model.clip_normal
@@ -17,7 +17,10 @@
 // parameters, then the patch, then the study's own variations (docs/running.md).
 #pragma once
 #include "scene/scene.hpp"
+#include "scene/setting_target.hpp"
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,7 +29,7 @@ namespace dem2d {
 struct SceneSetting {
   std::string text;          // as given: "materials.sand.mu_k=0.45"
   std::string key, value;    // "materials.sand.mu_k", "0.45"
-  std::vector<std::string> path;  // key split at the dots
+  SettingTarget target;      // what the key names (scene/setting_target.hpp)
   double number = 0;         // numeric keys
   int kind = 0;              // enumerations and booleans: the enum's value (or 0 / 1)
 };
@@ -36,7 +39,7 @@ struct SceneSetting {
 SceneSetting parse_scene_setting(const std::string& text);
 
 // How often a setting found its target and how often it changed a value, over the scenes
-// built while it was installed (ScenePatchScope::usage).
+// it was applied to (ScenePatch::usage).
 struct SceneSettingUse {
   std::string text;
   long matched = 0;  // scenes with the material / wall named (always, for model.* and time_step.*)
@@ -48,21 +51,28 @@ struct SceneSettingUse {
 // whether it changed a value.
 std::vector<SceneSettingUse> apply_scene_settings(Scene& s, const std::vector<SceneSetting>& settings);
 
-// Installs settings for every Simulation built until the scope ends (one scope at a time;
-// the counts are shared by every thread).
-class ScenePatchScope {
+// The settings a run applies to every scene it builds, parsed once and shared (by pointer) by
+// everything the run builds: RunOptions::patch for a Simulation, the study's and the
+// verification's options above it. It counts, over the scenes it was applied to, how often
+// each setting found its target (the audit reports it); the counts are safe to update from
+// several threads at once. No patch (a null pointer) costs nothing.
+class ScenePatch {
  public:
-  explicit ScenePatchScope(std::vector<SceneSetting> settings);
-  ~ScenePatchScope();
-  ScenePatchScope(const ScenePatchScope&) = delete;
-  ScenePatchScope& operator=(const ScenePatchScope&) = delete;
-  // The counts since the scope began or since the last reset.
-  static std::vector<SceneSettingUse> usage();
-  static void reset_usage();
+  explicit ScenePatch(std::vector<SceneSetting> settings);
+  // Parses each "key=value" (parse_scene_setting).
+  static std::shared_ptr<const ScenePatch> from_texts(const std::vector<std::string>& texts);
+  const std::vector<SceneSetting>& settings() const { return settings_; }
+  // Applies the settings to s in order and adds to the counts.
+  void apply(Scene& s) const;
+  std::vector<SceneSettingUse> usage() const;
+  void reset_usage() const;
+
+ private:
+  std::vector<SceneSetting> settings_;
+  mutable std::mutex m_;
+  mutable std::vector<SceneSettingUse> use_;
 };
 
-// Called by Simulation's constructor: the installed settings applied to s (nothing outside a
-// scope).
-void apply_installed_scene_patch(Scene& s);
+using ScenePatchPtr = std::shared_ptr<const ScenePatch>;
 
 }  // namespace dem2d

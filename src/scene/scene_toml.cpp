@@ -965,11 +965,10 @@ struct Reader {
             bad_key("not a key a stage can set" + (h.empty() ? std::string(" (see docs/scenes.md, stages)") : " (did you mean '" + h + "'?)"));
           }
           for (const auto& ch : st.changes)
-            if (ch.key == key) bad_key("given twice");
-          SettingChange ch;
-          ch.key = key;
-          const bool vector = is_vector_key(key);
-          const bool motion = key.size() > 7 && key.compare(key.size() - 7, 7, ".motion") == 0;
+            if (ch.key() == key) bad_key("given twice");
+          SettingChange ch(key, {});  // what the key names, read once (scene/setting_target.hpp)
+          const bool vector = is_vector_key(ch.target);
+          const bool motion = ch.target.scope == SettingScope::wall && ch.target.field == "motion";
           if (motion) {
             // Stored as the WallMotionKind code (0 fixed, 1 translate, 2 rotate, 3 servo), the
             // encoding world/build_world.cpp (apply_change) reads.
@@ -998,11 +997,12 @@ struct Reader {
             const std::string what = "'" + t.path + ".ramp[" + std::to_string(k) + "]' = " + show((*ra)[k]);
             if (!word) fail(c, &(*ra)[k], what + ": expected the name of a gravity key of this stage's set");
             SettingChange* hit = nullptr;
-            for (auto& ch : st.changes) if (ch.key == *word) hit = &ch;
+            for (auto& ch : st.changes) if (ch.key() == *word) hit = &ch;
             std::vector<std::string> own;
-            for (const auto& ch : st.changes) own.push_back(ch.key);
+            for (const auto& ch : st.changes) own.push_back(ch.key());
             if (!hit) fail(c, &(*ra)[k], what + ": expected a key of this stage's set (" + join(own) + ")" + hint(*word, own));
-            const bool grav = *word == "gravity" || (word->size() > 8 && word->compare(word->size() - 8, 8, ".gravity") == 0);
+            const bool grav = hit->target.scope == SettingScope::gravity ||
+                              (hit->target.scope == SettingScope::group && hit->target.field == "gravity");
             if (!grav) fail(c, &(*ra)[k], what + ": only gravity keys ramp (gravity, groups.<name>.gravity)");
             if (!(st.end.duration > 0))
               fail(c, &(*ra)[k], what + ": a ramp needs the stage's duration = <seconds> > 0 (it ramps over it)");
@@ -1025,11 +1025,10 @@ struct Reader {
     }
   }
 
-  static bool is_vector_key(const std::string& key) {
-    auto ends = [&](const std::string& suf) {
-      return key.size() >= suf.size() && key.compare(key.size() - suf.size(), suf.size(), suf) == 0;
-    };
-    return key == "gravity" || ends(".gravity") || ends(".velocity") || ends(".direction");
+  // The keys whose value is a vector [x, y].
+  static bool is_vector_key(const SettingTarget& t) {
+    return t.scope == SettingScope::gravity || (t.scope == SettingScope::group && t.field == "gravity") ||
+           (t.scope == SettingScope::wall && (t.field == "velocity" || t.field == "servo.direction"));
   }
 
   // Why a well-formed key cannot be set by a stage, or "".
@@ -1042,26 +1041,26 @@ struct Reader {
   // Range of a stage change, applied to the running copies; returns what was expected or "".
   std::string check_change(SettingChange& ch, std::vector<MaterialSpec>& mats,
                            std::vector<WallSpec>& walls) const {
-    const std::string& key = ch.key;
+    const SettingTarget& t = ch.target;
     const double v = ch.values[0];
-    auto contact = [&](ContactParams& p, const std::string& f) -> std::string {
-      const ContactParamRow* row = find_contact_param(f);
-      if (!row) return "";  // settable_keys lets no other key through
-      if (!row->in_range(v)) return row->expected;
+    auto contact = [&](ContactParams& p) -> std::string {
+      if (!t.row) return "";  // settable_keys lets no other key through
+      if (!t.row->in_range(v)) return t.row->expected;
       // A stage's mu_s alone does not move mu_k (unlike in a table): the combination is
       // checked after all of the stage's changes, so lowering both in one stage is fine.
-      row->ref(p) = v;
+      t.row->ref(p) = v;
       return "";
     };
-    for (auto& m : mats) {
-      const std::string p = "materials." + m.name + ".";
-      if (key.compare(0, p.size(), p) == 0) return contact(m.contact, key.substr(p.size()));
+    if (t.scope == SettingScope::material) {
+      for (auto& m : mats)
+        if (m.name == t.name) return contact(m.contact);
+      return "";
     }
+    if (t.scope != SettingScope::wall) return "";
     for (auto& w : walls) {
-      const std::string p = "walls." + w.name + ".";
-      if (key.compare(0, p.size(), p) != 0) continue;
-      const std::string f = key.substr(p.size());
-      if (find_contact_param(f)) return contact(w.contact, f);
+      if (w.name != t.name) continue;
+      const std::string& f = t.field;
+      if (t.row) return contact(w.contact);
       if (f == "motion") w.motion = static_cast<WallMotionKind>(static_cast<int>(v));
       if (f == "servo.target_stress") return v >= 0 ? "" : "a compressive stress >= 0 in Pa";
       if (f == "servo.alpha") return v > 0 && v <= 1 ? "" : "a fraction in (0, 1]";
@@ -1198,15 +1197,8 @@ void apply_override(toml::table& root, const std::string& text, Ctx& c) {
   }
   toml::node& value = *vt.get("v");
 
-  std::vector<std::string> seg;
-  for (std::size_t b = 0;;) {
-    const auto d = key.find('.', b);
-    seg.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
-    if (d == std::string::npos) break;
-    b = d + 1;
-  }
-  for (const auto& sg : seg)
-    if (sg.empty()) oops("the key has an empty part between dots");
+  // the key's parts, split by the one interpreter of setting keys (scene/setting_target.hpp)
+  const std::vector<std::string> seg = parse_setting_target(key, c.source + ": override '" + text + "'").path;
 
   toml::table* cur = &root;
   std::string walked;

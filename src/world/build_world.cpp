@@ -223,117 +223,108 @@ World build_world(const Scene& s, BuildReport* report) {
   return w;
 }
 
-namespace {
-
-double& contact_field(ContactParams& c, const std::string& f, const std::string& key) {
-  if (const ContactParamRow* row = find_contact_param(f)) return row->ref(c);
-  throw InputError(fmt::format("stage setting '{}': '{}' is not a contact parameter ({})", key, f,
-                               fmt::join(contact_param_keys(), ", ")));
-}
-
-std::vector<std::string> split_dots(const std::string& k) {
-  std::vector<std::string> out;
-  std::size_t a = 0;
-  while (true) {
-    const std::size_t b = k.find('.', a);
-    out.push_back(k.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return out;
-}
-
-}  // namespace
-
 void apply_change(World& w, const Scene& s, const SettingChange& c) {
-  const auto parts = split_dots(c.key);
+  // what the key names was read once, when the change was made (scene/setting_target.hpp)
+  const SettingTarget& t = c.target;
+  const std::string& key = t.key;
   auto num = [&](std::size_t k = 0) {
-    if (c.values.size() <= k) throw InputError(fmt::format("stage setting '{}': expected {} number(s)", c.key, k + 1));
+    if (c.values.size() <= k) throw InputError(fmt::format("stage setting '{}': expected {} number(s)", key, k + 1));
     return c.values[k];
   };
-  if (parts.size() == 1 && parts[0] == "gravity") {
-    w.gravity = Vec2(num(0), num(1));
-    Scene tmp;  // group gravity overrides stay as the scene gave them
-    tmp.groups = s.groups;
-    tmp.gravity = w.gravity;
-    apply_group_body_force(w, tmp);
-    ++w.body_force_version;
-    return;
-  }
-  if (parts.size() == 3 && parts[0] == "groups" && parts[2] == "gravity") {
-    // a group's own body acceleration (the loading chain's g_c, thesis ch. 5)
-    const int gi = find_group(s.groups, parts[1]);
-    if (gi < 0) throw InputError(fmt::format("stage setting '{}': no group '{}'", c.key, parts[1]));
-    if (w.body_ax.empty()) { w.body_ax.assign(w.n_grains(), w.gravity.x()); w.body_ay.assign(w.n_grains(), w.gravity.y()); }
-    for (std::size_t k = 0; k < w.n_grains(); ++k)
-      if (w.g.group[k] == gi) { w.body_ax[k] = num(0); w.body_ay[k] = num(1); }
-    ++w.body_force_version;
-    return;
-  }
-  if (parts.size() == 3 && parts[0] == "materials") {
-    const int m = find_index(s.materials, parts[1]);
-    if (m < 0) throw InputError(fmt::format("stage setting '{}': no material '{}'", c.key, parts[1]));
-    if (parts[2] == "density") throw InputError(fmt::format("stage setting '{}': density cannot change during a run", c.key));
-    // every pair that involves this material and was not given explicitly
-    const double v = num();
-    for (int b = 0; b < w.n_materials; ++b) {
-      bool explicit_pair = false;
-      for (const auto& it : s.interactions)
-        explicit_pair |= (it.material_a == parts[1] && it.material_b == s.materials[std::size_t(b)].name) ||
-                         (it.material_b == parts[1] && it.material_a == s.materials[std::size_t(b)].name);
-      if (explicit_pair && b != m) continue;
-      if (b == m) contact_field(w.pair_params[std::size_t(m * w.n_materials + m)], parts[2], c.key) = v;
-      else {
-        // recompute the mean with the other material's own value
-        ContactParams own = w.pair_params[std::size_t(m * w.n_materials + m)];
-        contact_field(own, parts[2], c.key) = v;
-        const ContactParams mixed = mix_contact(own, w.pair_params[std::size_t(b * w.n_materials + b)]);
-        w.pair_params[std::size_t(m * w.n_materials + b)] = w.pair_params[std::size_t(b * w.n_materials + m)] = mixed;
+  auto contact_field = [&](ContactParams& p) -> double& {
+    if (t.row) return t.row->ref(p);
+    throw InputError(fmt::format("stage setting '{}': '{}' is not a contact parameter ({})", key, t.field,
+                                 fmt::join(contact_param_keys(), ", ")));
+  };
+  switch (t.scope) {
+    case SettingScope::gravity: {
+      w.gravity = Vec2(num(0), num(1));
+      Scene tmp;  // group gravity overrides stay as the scene gave them
+      tmp.groups = s.groups;
+      tmp.gravity = w.gravity;
+      apply_group_body_force(w, tmp);
+      ++w.body_force_version;
+      return;
+    }
+    case SettingScope::group: {
+      if (t.field != "gravity") break;
+      // a group's own body acceleration (the loading chain's g_c, thesis ch. 5)
+      const int gi = find_group(s.groups, t.name);
+      if (gi < 0) throw InputError(fmt::format("stage setting '{}': no group '{}'", key, t.name));
+      if (w.body_ax.empty()) { w.body_ax.assign(w.n_grains(), w.gravity.x()); w.body_ay.assign(w.n_grains(), w.gravity.y()); }
+      for (std::size_t k = 0; k < w.n_grains(); ++k)
+        if (w.g.group[k] == gi) { w.body_ax[k] = num(0); w.body_ay[k] = num(1); }
+      ++w.body_force_version;
+      return;
+    }
+    case SettingScope::material: {
+      if (t.field.find('.') != std::string::npos) break;
+      const int m = find_index(s.materials, t.name);
+      if (m < 0) throw InputError(fmt::format("stage setting '{}': no material '{}'", key, t.name));
+      if (t.field == "density") throw InputError(fmt::format("stage setting '{}': density cannot change during a run", key));
+      // every pair that involves this material and was not given explicitly
+      const double v = num();
+      for (int b = 0; b < w.n_materials; ++b) {
+        bool explicit_pair = false;
+        for (const auto& it : s.interactions)
+          explicit_pair |= (it.material_a == t.name && it.material_b == s.materials[std::size_t(b)].name) ||
+                           (it.material_b == t.name && it.material_a == s.materials[std::size_t(b)].name);
+        if (explicit_pair && b != m) continue;
+        if (b == m) contact_field(w.pair_params[std::size_t(m * w.n_materials + m)]) = v;
+        else {
+          // recompute the mean with the other material's own value
+          ContactParams own = w.pair_params[std::size_t(m * w.n_materials + m)];
+          contact_field(own) = v;
+          const ContactParams mixed = mix_contact(own, w.pair_params[std::size_t(b * w.n_materials + b)]);
+          w.pair_params[std::size_t(m * w.n_materials + b)] = w.pair_params[std::size_t(b * w.n_materials + m)] = mixed;
+        }
       }
-    }
-    return;
-  }
-  if (parts.size() >= 3 && parts[0] == "walls") {
-    Wall* wl = nullptr;
-    for (auto& x : w.walls) if (x.name == parts[1]) wl = &x;
-    if (!wl) throw InputError(fmt::format("stage setting '{}': no wall '{}'", c.key, parts[1]));
-    const std::string& f = parts[2];
-    if (parts.size() == 4 && f == "servo") {
-      const std::string& g = parts[3];
-      if (g == "target_stress") wl->servo.target_stress = num();
-      else if (g == "alpha") wl->servo.alpha = num();
-      else if (g == "max_speed") wl->servo.max_speed = num();
-      else if (g == "length") wl->servo.length = num();
-      else if (g == "direction") wl->servo.direction = Vec2(num(0), num(1)).normalized();
-      else throw InputError(fmt::format("stage setting '{}': unknown servo field '{}'", c.key, g));
       return;
     }
-    if (f == "motion") {
-      // encoded by the parser: 0 fixed, 1 translate, 2 rotate, 3 servo
-      const int m = int(num());
-      if (m < 0 || m > 3) throw InputError(fmt::format("stage setting '{}': unknown motion code {}", c.key, m));
-      if (m == 2 && wl->motion != WallMotionKind::rotate) { wl->a0 = wl->a; wl->b0 = wl->b; wl->angle = 0; }
-      wl->motion = WallMotionKind(m);
-      return;
-    }
-    if (f == "omega") {
-      if (wl->motion != WallMotionKind::rotate) {
-        wl->a0 = wl->a; wl->b0 = wl->b; wl->angle = 0; wl->motion = WallMotionKind::rotate;
+    case SettingScope::wall: {
+      Wall* wl = nullptr;
+      for (auto& x : w.walls) if (x.name == t.name) wl = &x;
+      if (!wl) throw InputError(fmt::format("stage setting '{}': no wall '{}'", key, t.name));
+      const std::string& f = t.field;
+      if (f.compare(0, 6, "servo.") == 0 && t.path.size() == 4) {
+        const std::string& g = t.path[3];
+        if (g == "target_stress") wl->servo.target_stress = num();
+        else if (g == "alpha") wl->servo.alpha = num();
+        else if (g == "max_speed") wl->servo.max_speed = num();
+        else if (g == "length") wl->servo.length = num();
+        else if (g == "direction") wl->servo.direction = Vec2(num(0), num(1)).normalized();
+        else throw InputError(fmt::format("stage setting '{}': unknown servo field '{}'", key, g));
+        return;
       }
-      // keep the turned geometry: re-base the rotation at the current angle
-      wl->omega = num();
+      if (f == "motion") {
+        // encoded by the parser: 0 fixed, 1 translate, 2 rotate, 3 servo
+        const int m = int(num());
+        if (m < 0 || m > 3) throw InputError(fmt::format("stage setting '{}': unknown motion code {}", key, m));
+        if (m == 2 && wl->motion != WallMotionKind::rotate) { wl->a0 = wl->a; wl->b0 = wl->b; wl->angle = 0; }
+        wl->motion = WallMotionKind(m);
+        return;
+      }
+      if (f == "omega") {
+        if (wl->motion != WallMotionKind::rotate) {
+          wl->a0 = wl->a; wl->b0 = wl->b; wl->angle = 0; wl->motion = WallMotionKind::rotate;
+        }
+        // keep the turned geometry: re-base the rotation at the current angle
+        wl->omega = num();
+        return;
+      }
+      if (f == "velocity") {
+        wl->motion = WallMotionKind::translate;
+        wl->pieces = {VelocityPiece{0.0, Vec2(num(0), num(1))}};
+        return;
+      }
+      contact_field(wl->params) = num();
       return;
     }
-    if (f == "velocity") {
-      wl->motion = WallMotionKind::translate;
-      wl->pieces = {VelocityPiece{0.0, Vec2(num(0), num(1))}};
-      return;
-    }
-    contact_field(wl->params, f, c.key) = num();
-    return;
+    default:
+      break;
   }
   throw InputError(fmt::format("stage setting '{}': not a key a stage can change "
-                               "(gravity, materials.<name>.<param>, walls.<name>.<field>)", c.key));
+                               "(gravity, materials.<name>.<param>, walls.<name>.<field>)", key));
 }
 
 }  // namespace dem2d

@@ -1,6 +1,8 @@
 // dem2d audit: the comparison of a quantity with its baseline (verdicts, order, exit), the
 // baseline file (every field read back as written, bits included; malformed files refused),
 // the bands from a study's checks, the scene settings of --set, and the figure curves.
+#include "run/simulation.hpp"
+#include "scene/single_group_scene.hpp"
 #include "test_support.hpp"
 #include "validation/study/reading.hpp"
 #include <boost/test/unit_test.hpp>
@@ -390,28 +392,49 @@ BOOST_AUTO_TEST_CASE(settings_change_the_scene_and_count_what_they_touched) {
   BOOST_TEST(use[4].changed == 1);
 }
 
-BOOST_AUTO_TEST_CASE(installed_settings_reach_scenes_only_inside_the_scope) {
+// A patch travels with the options of what runs: the scene given it changes, a scene built
+// beside it without it does not (there is no process-wide patch), and a Simulation applies
+// RunOptions::patch before it builds the world, so the world's pair parameters are the
+// patched ones.
+BOOST_AUTO_TEST_CASE(a_patch_reaches_only_the_scenes_it_is_given_to) {
+  const ScenePatchPtr patch = ScenePatch::from_texts({"model.rolling=none", "materials.clay.psi=0"});
   Scene s = two_material_scene();
-  apply_installed_scene_patch(s);
-  BOOST_TEST((s.rolling == RollingLawKind::shifted_normal));
-  {
-    ScenePatchScope scope({parse_scene_setting("model.rolling=none"), parse_scene_setting("materials.clay.psi=0")});
-    apply_installed_scene_patch(s);
-    BOOST_TEST((s.rolling == RollingLawKind::none));
-    const auto use = ScenePatchScope::usage();
-    BOOST_TEST(use[0].matched == 1);
-    BOOST_TEST(use[0].changed == 1);
-    BOOST_TEST(use[1].matched == 0);
-    ScopeRun run;
-    run.scope = "biaxial";
-    run.use = use;
-    BOOST_TEST(contains(setting_notes(run), "--set materials.clay.psi=0: no scene of biaxial has what it names"));
-    ScenePatchScope::reset_usage();
-    BOOST_TEST(ScenePatchScope::usage()[0].matched == 0);
-  }
-  Scene t = two_material_scene();
-  apply_installed_scene_patch(t);
+  patch->apply(s);
+  BOOST_TEST((s.rolling == RollingLawKind::none));
+  const auto use = patch->usage();
+  BOOST_TEST(use[0].matched == 1);
+  BOOST_TEST(use[0].changed == 1);
+  BOOST_TEST(use[1].matched == 0);
+  ScopeRun run;
+  run.scope = "biaxial";
+  run.use = use;
+  BOOST_TEST(contains(setting_notes(run), "--set materials.clay.psi=0: no scene of biaxial has what it names"));
+  patch->reset_usage();
+  BOOST_TEST(patch->usage()[0].matched == 0);
+  Scene t = two_material_scene();  // built while the patch exists, not given it
   BOOST_TEST((t.rolling == RollingLawKind::shifted_normal));
+
+  Grains g;
+  g.resize(2);
+  g.x = {0.0, 2.0e-3};
+  g.y = {0.0, 0.0};
+  g.r = {1.0e-3, 1.0e-3};
+  SingleGroupSpec spec{"(test)", "two grains", "sand", 2600.0, ContactParams{}, TangentialLawKind::stick_slip,
+                       RollingLawKind::shifted_normal};
+  spec.contact.rolling.psi = 0.5;
+  Scene two = single_group_scene(spec, g);
+  two.stages = {StageSpec{"hold", {}, {}}};
+  two.stages[0].end.duration = 1e-6;
+  RunOptions ro;
+  ro.quiet = true;
+  ro.write_file = false;
+  ro.patch = ScenePatch::from_texts({"materials.*.psi=0.25"});
+  Simulation patched(two, ro);
+  BOOST_TEST(patched.world().pair_params[0].rolling.psi == 0.25);
+  BOOST_TEST(ro.patch->usage()[0].changed == 1);
+  ro.patch = nullptr;
+  Simulation plain(two, ro);
+  BOOST_TEST(plain.world().pair_params[0].rolling.psi == 0.5);
 }
 
 // A scene's own deliberate variations (Scene::own_keys) keep their values under a patch for

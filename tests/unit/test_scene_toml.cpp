@@ -237,7 +237,7 @@ every = 1e-3
   BOOST_REQUIRE(s.stages[0].changes.size() == 3u);
   // Quoted dotted keys and unquoted (nested) ones give the same paths.
   std::vector<std::string> keys;
-  for (const auto& ch : s.stages[0].changes) keys.push_back(ch.key);
+  for (const auto& ch : s.stages[0].changes) keys.push_back(ch.key());
   std::sort(keys.begin(), keys.end());
   BOOST_TEST(keys[0] == "gravity");
   BOOST_TEST(keys[1] == "walls.r.velocity");
@@ -323,7 +323,7 @@ BOOST_AUTO_TEST_CASE(grain_tilting_plate_scene) {
   BOOST_TEST(s.stages[1].end.value == std::atan(mu_s), boost::test_tools::tolerance(1e-14));
   BOOST_REQUIRE(s.stages[1].changes.size() == 1u);
   BOOST_TEST(s.stages[1].changes[0].values[0] > 0.0);
-  BOOST_TEST(s.stages[2].changes[0].key == "walls.plate.omega");
+  BOOST_TEST(s.stages[2].changes[0].key() == "walls.plate.omega");
   BOOST_TEST(s.stages[2].changes[0].values[0] == 0.0);
   // The plate is long enough for the steady sliding of the hold stage:
   // a = g (sin b - (2 mu_k - mu_s) cos b) from the grain's start at the pivot.

@@ -119,7 +119,7 @@ BOOST_AUTO_TEST_CASE(lanes_give_the_same_bits_as_one_contact) {
 }
 
 // The per-grain arrays start on a cache line, so the lanes' 64-byte loads of the per-grain
-// loops do not straddle two lines (src/core/aligned_heap.cpp): any vector of 4 kB or more,
+// loops do not straddle two lines (app/aligned_heap.cpp): any vector of 4 kB or more,
 // whatever its element type (512 doubles = 4096 bytes is the smallest that must be aligned;
 // a smaller block keeps malloc's 16 bytes, which nothing here can tell from chance).
 BOOST_AUTO_TEST_CASE(large_arrays_start_on_a_cache_line) {

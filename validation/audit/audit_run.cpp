@@ -80,7 +80,7 @@ struct TempDir {
   }
 };
 
-ScopeRun run_verification(const AuditOptions& o) {
+ScopeRun run_verification(const AuditOptions& o, const ScenePatchPtr& patch) {
   ScopeRun s;
   s.scope = "verification";
   s.commit = study::source_commit();
@@ -88,13 +88,14 @@ ScopeRun run_verification(const AuditOptions& o) {
   for (const auto& c : verify::all_cases()) todo.push_back(&c);
   say(o, fmt::format("verification: {} cases at their default step, {} at once", todo.size(), o.jobs));
   const auto t0 = std::chrono::steady_clock::now();
-  ScenePatchScope::reset_usage();
+  if (patch) patch->reset_usage();
   try {
     const auto res = study::run_pool<std::vector<verify::Result>>(
         todo, o.jobs, [](const verify::Case*) { return 1; },
-        [](const verify::Case* c) {
+        [&](const verify::Case* c) {
           verify::Options opt;
           opt.dt_factor = 1.0;
+          opt.patch = patch;
           return c->run(opt);
         });
     for (std::size_t k = 0; k < todo.size(); ++k) {
@@ -109,12 +110,13 @@ ScopeRun run_verification(const AuditOptions& o) {
   } catch (const std::exception& e) {
     s.error = e.what();
   }
-  s.use = ScenePatchScope::usage();
+  if (patch) s.use = patch->usage();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }
 
-ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std::string& runs) {
+ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std::string& runs,
+                       const ScenePatchPtr& patch) {
   ScopeRun s;
   s.scope = st.name;
   s.study = &st;
@@ -127,8 +129,9 @@ ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std:
   so.reading = o.reading;
   so.settings = o.reading_settings;
   so.settings.insert(so.settings.end(), o.sets.begin(), o.sets.end());
+  so.patch = patch;
   say(o, fmt::format("study {} at {} size, {} run(s) at once, into {}", st.name, o.size, o.jobs, s.run_dir));
-  ScenePatchScope::reset_usage();
+  if (patch) patch->reset_usage();
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const study::Report r = study::run_study(st, so);
@@ -140,7 +143,7 @@ ScopeRun run_one_study(const AuditOptions& o, const study::Study& st, const std:
     s.error = e.what();
     s.commit = study::source_commit();
   }
-  s.use = ScenePatchScope::usage();
+  if (patch) s.use = patch->usage();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }
@@ -302,9 +305,10 @@ AuditResult run_audit(const AuditOptions& o) {
     throw InputError("audit --from with --set: the outputs in --from were computed already; run without --from");
   if (!o.from.empty() && !fs::is_directory(o.from))
     throw InputError(fmt::format("audit --from {}: no such folder", o.from));
-  std::vector<SceneSetting> settings;
-  for (const auto& t : o.reading_settings) settings.push_back(parse_scene_setting(t));
-  for (const auto& t : o.sets) settings.push_back(parse_scene_setting(t));
+  std::vector<std::string> setting_texts = o.reading_settings;
+  setting_texts.insert(setting_texts.end(), o.sets.begin(), o.sets.end());
+  // parsed once (a bad key fails here, before anything runs) and carried to every scene
+  const ScenePatchPtr patch = setting_texts.empty() ? nullptr : ScenePatch::from_texts(setting_texts);
   if (!o.update && !fs::is_directory(o.against))
     throw InputError(fmt::format("audit --against {}: no such folder of baselines", o.against));
   std::vector<const study::Study*> studies;
@@ -321,16 +325,15 @@ AuditResult run_audit(const AuditOptions& o) {
 
   AuditResult res;
   {
-    ScenePatchScope patch(settings);
     std::unique_ptr<TempDir> tmp;
     std::string runs = o.runs;
     if (o.from.empty() && runs.empty() && !studies.empty()) {
       tmp = std::make_unique<TempDir>();
       runs = tmp->path;
     }
-    if (o.verification) res.scopes.push_back(run_verification(o));
+    if (o.verification) res.scopes.push_back(run_verification(o, patch));
     for (const study::Study* st : studies)
-      res.scopes.push_back(o.from.empty() ? run_one_study(o, *st, runs) : read_study_outputs(o, *st));
+      res.scopes.push_back(o.from.empty() ? run_one_study(o, *st, runs, patch) : read_study_outputs(o, *st));
 
     for (auto& s : res.scopes) {
       const std::string path = baseline_path(o.against, s.scope, s.study ? o.size : "default");

@@ -3,6 +3,7 @@
 // here comes from the StudyResult of the run; the thesis's numbers come from the constants
 // in biaxial_study.cpp through the metrics.
 #include "validation/biaxial/biaxial_study.hpp"
+#include "core/build_info.hpp"
 #include "validation/biaxial/mohr_plot.hpp"
 #include "validation/biaxial/row_series.hpp"
 
@@ -102,7 +103,7 @@ void write_snapshot(h5::File& f, const std::string& g, const Snapshot& s) {
 void write_h5(const StudyResult& R, const std::string& path, const std::string& commit, double wall_s) {
   h5::File f = h5::File::create(path);
   f.set_attr("/", "program", "dem2d reproduce biaxial");
-  f.set_attr("/", "version", DEM2D_VERSION);
+  f.set_attr("/", "version", build_version());
   f.set_attr("/", "git_commit", commit);
   f.set_attr("/", "size", R.options.size);
   f.set_attr("/", "grains", (long long)R.sample.grains.size());

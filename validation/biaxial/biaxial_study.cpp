@@ -183,7 +183,7 @@ std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const Options& o)
       jobs, o.jobs, [](const Job& j) { return j.cost; },
       [&](const Job& j) {
         study::say(o, fmt::format("biaxial: start {} ({}, {} grains)", j.spec.name, j.role, j.sample->grains.size()));
-        TestResult r = run_test(*j.sample, j.spec, [&](const std::string& m) { study::say(o, "  " + m); });
+        TestResult r = run_test(*j.sample, j.spec, o.patch, [&](const std::string& m) { study::say(o, "  " + m); });
         study::say(o, fmt::format("biaxial: done {} ({}): {} + {} steps, {:.1f} s", j.spec.name, j.role,
                                   r.consolidation.steps, r.shear_steps, r.wall_s));
         return r;

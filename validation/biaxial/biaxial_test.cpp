@@ -136,7 +136,8 @@ void validate(const TestSpec& s, const sample::Prepared& p) {
 
 }  // namespace
 
-TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Progress& progress) {
+TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const ScenePatchPtr& patch,
+                    const Progress& progress) {
   validate(spec, smp);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -170,7 +171,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   s.own_keys = spec.own_keys;
 
   s.stages = {StageSpec{"consolidation", {}, {}}, StageSpec{"shearing", {}, {}}};  // both end by their hooks
-  Simulation sim = study::in_memory_simulation(std::move(s));
+  Simulation sim = study::in_memory_simulation(std::move(s), patch);
   World& w = sim.world();
   res.dt = w.dt;
   // The diagnostics divide by the caps of the parameters that ran (after any reading or

@@ -144,7 +144,8 @@ using Progress = std::function<void(const std::string&)>;
 
 // Runs one test. Single-threaded when the caller has set omp_set_num_threads(1).
 // Throws InputError (consolidation not reached, bad spec) or InstabilityError.
-TestResult run_test(const sample::Prepared& sample, const TestSpec& spec,
+// patch: the study's reading and --set (study::Options::patch), applied to the test's scene.
+TestResult run_test(const sample::Prepared& sample, const TestSpec& spec, const ScenePatchPtr& patch,
                     const Progress& progress = nullptr);
 
 }  // namespace dem2d::biaxial

@@ -94,12 +94,12 @@ struct JobResult {
 // friction is viscous, so it only slows the fall, and near e* the weight the wedge leaves to
 // it is small. Bisection on e for t_bottom = 2.65 s between a gap that falls fast (20.2 um:
 // 0.26 s) and one that holds (21 um); keeps the run closest to the thesis's time.
-void find_vp_gap(const verify::TrayGeometry& geo0, std::size_t bin, JobResult& R) {
+void find_vp_gap(const verify::TrayGeometry& geo0, std::size_t bin, const ScenePatchPtr& patch, JobResult& R) {
   double lo = 20.2e-6, hi = 21e-6, best = -1;
   for (int i = 0; i < 14; ++i) {
     verify::TrayGeometry g = geo0;
     g.e = 0.5 * (lo + hi);
-    verify::TrayRun t = verify::tray_run(TangentialLawKind::visco_plastic, 1.0, g, 3.0, bin);
+    verify::TrayRun t = verify::tray_run(TangentialLawKind::visco_plastic, 1.0, g, 3.0, bin, patch);
     ++R.gap_runs;
     if (t.t_bottom > 0 && (best < 0 || std::abs(t.t_bottom - thesis_vp_bottom) < std::abs(best - thesis_vp_bottom))) {
       best = t.t_bottom;
@@ -121,8 +121,8 @@ double tray_hold(TangentialLawKind k) { return k == TangentialLawKind::coulomb ?
 
 // The tilting plate: runs the scene and reduces its per-step rows to the figures' series and
 // the phases of thesis 3.5.3 (before the onset, transition, stick-slip, steady sliding).
-void run_incline(double hold_s, JobResult& R) {
-  const verify::InclineRun run = verify::incline_run(1.0, hold_s);
+void run_incline(double hold_s, const ScenePatchPtr& patch, JobResult& R) {
+  const verify::InclineRun run = verify::incline_run(1.0, hold_s, patch);
   const auto& rows = run.rows;
   InclineFigures& F = R.incline;
   F.P = run.P; F.mu_s = run.mu_s; F.mu_k = run.mu_k; F.g = run.g;
@@ -248,17 +248,17 @@ Report run_study(const Options& o, Data& data) {
   auto run = [&](const Job& j) {
     JobResult R;
     if (j.kind == Job::driven) {
-      R.driven = verify::driven_grain_run(1.0);
+      R.driven = verify::driven_grain_run(1.0, 20.5, o.patch);
       study::say(o, fmt::format("laws: driven grain, {} steps in {:.2f} s", R.driven.x.size(), R.driven.wall_s));
     } else if (j.kind == Job::vp_gap) {
-      find_vp_gap(data.geo, plan.tray_bin, R);
+      find_vp_gap(data.geo, plan.tray_bin, o.patch, R);
       study::say(o, fmt::format("laws: tray gap for the thesis's visco-plastic time, {} runs: e = {:.5f} um, bottom at {:.3f} s",
                                 R.gap_runs, R.gap_e * 1e6, R.tray.t_bottom));
     } else if (j.kind == Job::tray) {
-      R.tray = verify::tray_run(j.law, 1.0, data.geo, tray_hold(j.law), plan.tray_bin);
+      R.tray = verify::tray_run(j.law, 1.0, data.geo, tray_hold(j.law), plan.tray_bin, o.patch);
       study::say(o, fmt::format("laws: tray, {} law, in {:.2f} s", law_title(j.law), R.tray.wall_s));
     } else {
-      run_incline(plan.hold_s, R);
+      run_incline(plan.hold_s, o.patch, R);
       study::say(o, fmt::format("laws: tilting plate in {:.2f} s", R.incline_wall_s));
     }
     return R;

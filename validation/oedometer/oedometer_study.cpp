@@ -191,7 +191,7 @@ study::Report run(const Options& opt) {
       jobs, opt.jobs, [](const Job& j) { return j.cost; },
       [&](const Job& j) {
         study::say(opt, fmt::format("oedometer: start {} ({} grains)", j.spec.name, R.sample.grains.size()));
-        TestResult t = run_test(R.sample, j.spec, [&](const std::string& m) { study::say(opt, "  " + m); });
+        TestResult t = run_test(R.sample, j.spec, opt.patch, [&](const std::string& m) { study::say(opt, "  " + m); });
         study::say(opt, fmt::format("oedometer: done {}: {} steps, {:.1f} s", j.spec.name, t.steps, t.wall_s));
         return t;
       });

@@ -105,7 +105,8 @@ void validate(const TestSpec& s, const sample::Prepared& p) {
 
 }  // namespace
 
-TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Progress& progress) {
+TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const ScenePatchPtr& patch,
+                    const Progress& progress) {
   validate(spec, smp);
   const auto wall_start = std::chrono::steady_clock::now();
   const sample::Recipe& rc = smp.recipe;
@@ -137,7 +138,7 @@ TestResult run_test(const sample::Prepared& smp, const TestSpec& spec, const Pro
   s.time_step.eps = spec.eps;
   s.max_overlap_fraction = 0.5;
   s.stages = {StageSpec{"rest_start", {}, {}}, StageSpec{"path", {}, {}}, StageSpec{"rest_end", {}, {}}};
-  Simulation sim = study::in_memory_simulation(std::move(s));
+  Simulation sim = study::in_memory_simulation(std::move(s), patch);
   World& w = sim.world();
   res.dt = w.dt;
   w.walls[wall_top].servo.alpha = sample::servo_gain(spec.wall_contact, w.dt);

@@ -88,6 +88,8 @@ using Progress = std::function<void(const std::string&)>;
 
 // Runs one test. Single-threaded when the caller has set omp_set_num_threads(1). Throws
 // InputError (a rest not reached, a bad spec) or InstabilityError.
-TestResult run_test(const sample::Prepared& sample, const TestSpec& spec, const Progress& progress = nullptr);
+// patch: the study's reading and --set (study::Options::patch).
+TestResult run_test(const sample::Prepared& sample, const TestSpec& spec, const ScenePatchPtr& patch,
+                    const Progress& progress = nullptr);
 
 }  // namespace dem2d::oedometer

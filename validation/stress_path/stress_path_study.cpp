@@ -172,7 +172,7 @@ std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const sample::Pre
       jobs, o.jobs, [](const Job& j) { return j.cost; },
       [&](const Job& j) {
         study::say(o, fmt::format("stress_path: start {} ({}, {} grains)", j.spec.name, j.set, smp.grains.size()));
-        TestResult r = biaxial::run_test(smp, j.spec, [&](const std::string& m) { study::say(o, "  " + m); });
+        TestResult r = biaxial::run_test(smp, j.spec, o.patch, [&](const std::string& m) { study::say(o, "  " + m); });
         study::say(o, fmt::format("stress_path: done {} ({}): {} + {} steps, {:.1f} s", j.spec.name, j.set,
                                   r.consolidation.steps, r.shear_steps, r.wall_s));
         return r;

@@ -1,4 +1,5 @@
 #include "validation/study/commit_stamp.hpp"
+#include "core/build_info.hpp"
 
 #include <cstdio>
 
@@ -20,7 +21,7 @@ namespace {
 std::string read_source_commit() {
   const std::string src = DEM2D_SOURCE_DIR;
   const std::string head = run_output("git -C '" + src + "' rev-parse --short=12 HEAD 2>/dev/null");
-  if (head.empty()) return DEM2D_GIT_COMMIT;
+  if (head.empty()) return build_commit();
   const std::string dirty = run_output("git -C '" + src +
                                        "' status --porcelain -- src validation verification CMakeLists.txt 2>/dev/null");
   return dirty.empty() ? head : head + "+dirty";

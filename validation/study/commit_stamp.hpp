@@ -1,5 +1,5 @@
 // The commit a study's source tree is at, read once, when the process first asks (the
-// compile-time DEM2D_GIT_COMMIT is the one CMake saw when it configured, which may be older),
+// build_commit() is the one of the last build, which may be older),
 // with "+dirty" when the engine or study sources differ from it. Without git: the compile-time
 // one. Read once, because the program does not change while it runs: an ensemble whose
 // samples run for an hour in one process stamps every sample with the tree it started from,

@@ -27,7 +27,7 @@ SampleUse prepared_sample(const sample::Recipe& recipe, const std::string& path,
   }
   say(o, fmt::format("{}: preparing a {:.0f} x {:.0f} mm sample at {:.0f} kPa", label, rc.width * 1e3,
                      rc.height * 1e3, rc.pressure / 1e3));
-  u.sample = sample::compress_isotropic(rc, o.progress);
+  u.sample = sample::compress_isotropic(rc, o.progress, o.patch);
   u.wall_s = u.sample.wall_s;
   sample::save_sample(path, u.sample);
   return u;

@@ -4,10 +4,11 @@
 
 namespace dem2d::study {
 
-Simulation in_memory_simulation(Scene scene) {
+Simulation in_memory_simulation(Scene scene, const ScenePatchPtr& patch) {
   RunOptions ro;
   ro.quiet = true;
   ro.write_file = false;
+  ro.patch = patch;
   return Simulation(std::move(scene), ro);
 }
 

@@ -9,8 +9,9 @@
 
 namespace dem2d::study {
 
-// Builds the Simulation (the caller may adjust sim.world() before running it).
-Simulation in_memory_simulation(Scene scene);
+// Builds the Simulation (the caller may adjust sim.world() before running it). patch: the
+// study's reading and --set (Options::patch), applied to the scene first.
+Simulation in_memory_simulation(Scene scene, const ScenePatchPtr& patch);
 
 // Runs it with the hooks; errors are re-thrown with `label` in front.
 RunSummary run_stages(Simulation& sim, std::vector<StageHooks> hooks, const std::string& label);

@@ -33,7 +33,9 @@ Report run_study(const Study& s, const Options& o) {
   std::filesystem::create_directories(o.out);
   const auto t0 = std::chrono::steady_clock::now();
   const std::string commit = source_commit();  // before the run: the tree the run was built from
-  Report r = s.run(o);
+  Options run_opt = o;
+  if (!run_opt.patch && !run_opt.settings.empty()) run_opt.patch = ScenePatch::from_texts(run_opt.settings);
+  Report r = s.run(run_opt);
   r.study = s.name;
   r.size = o.size;
   r.commit = commit;

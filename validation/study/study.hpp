@@ -7,6 +7,7 @@
 //   dem2d reproduce --list | STUDY | all   [--size smoke|full] [--jobs N] [--seeds K]
 //   dem2d reproduce STUDY --plan | --run ID | --assemble   (run_plan.hpp, ensemble.hpp)
 #pragma once
+#include "scene/scene_patch.hpp"
 #include <functional>
 #include <limits>
 #include <string>
@@ -27,10 +28,12 @@ struct Options {
   unsigned long seed = 0;
   // The reading the study runs at (data/readings/NAME.toml, validation/study/reading.hpp):
   // "thesis" (the thesis's parameters as written, no settings) by default. settings: the
-  // reading's key=value pairs and any --set after them, installed for every scene the study
-  // builds (scene/scene_patch.hpp); a study's own variations keep their values.
+  // reading's key=value pairs and any --set after them; patch: the same parsed once, applied to
+  // every scene the study builds (scene/scene_patch.hpp; run_study makes it from settings when
+  // the caller has not). A study's own variations keep their values.
   std::string reading = "thesis";
   std::vector<std::string> settings;
+  ScenePatchPtr patch;
   // Run only what the study's headline numbers need (a calibration's iterate): the readings
   // and rate and time-step checks are left out, and the report says so.
   bool headline_only = false;

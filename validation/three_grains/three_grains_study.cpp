@@ -80,6 +80,7 @@ Report run_study(const Options& o, Data& data) {
     tg::CycleOptions co;
     co.mu = mu;
     co.keep_states = (mu == 0.0 || mu == data.mu_high);
+    co.patch = o.patch;
     m.run = tg::simulate(co);
     m.ref = tg::reference_path(verify::table_3_3(), mu, &m.dense);
     for (const auto& p : m.dense) m.branch.push_back(classify(p, mu));

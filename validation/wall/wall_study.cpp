@@ -290,7 +290,7 @@ study::Report run(const Options& opt) {
   ls.wall_base_height = base_height_for(opt.size);
   ls.ramp_time = ramp_time_for(opt.size);
   study::say(opt, fmt::format("wall: loading ({} grains)", smp.grains.size()));
-  R.load = run_loading(smp, ls, [&](const std::string& m) { study::say(opt, "  " + m); });
+  R.load = run_loading(smp, ls, opt.patch, [&](const std::string& m) { study::say(opt, "  " + m); });
   study::say(opt, fmt::format("wall: at rest, sigma_h {:.2f} kPa, K0 {:.3f}, H = {:.2f} mm, {} steps, {:.1f} s",
                               R.load.rest.sigma_h / 1e3, R.load.rest.k0, R.load.height * 1e3, R.load.steps, R.load.wall_s));
   // the moves, independent runs from the at-rest state
@@ -312,7 +312,7 @@ study::Report run(const Options& opt) {
       jobs, opt.jobs, [](const MoveSpec& m) { return m.s_max / m.speed; },
       [&](const MoveSpec& m) {
         study::say(opt, fmt::format("wall: start {}", m.name));
-        MoveResult r = run_move(smp, R.load, m, [&](const std::string& s) { study::say(opt, "  " + s); });
+        MoveResult r = run_move(smp, R.load, m, opt.patch, [&](const std::string& s) { study::say(opt, "  " + s); });
         study::say(opt, fmt::format("wall: done {}: {} steps, {:.1f} s", m.name, r.steps, r.wall_s));
         return r;
       });

@@ -93,7 +93,8 @@ Scene wall_scene(const sample::Prepared& smp, const LoadSpec& spec, std::size_t&
   return s;
 }
 
-LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const Progress& progress) {
+LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const ScenePatchPtr& patch,
+                       const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult res;
   res.spec = spec;
@@ -109,13 +110,9 @@ LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const 
   // the ramp of g_c (thesis 5.5.2: "gradually increasing g_c"), then the rest at the target
   StageSpec ramp{"ramp", {}, {}};
   ramp.end.duration = spec.ramp_time;
-  SettingChange ch;
-  ch.key = "groups.chain.gravity";
-  ch.values = {0.0, -spec.g_c};
-  ch.ramp = true;
-  ramp.changes = {ch};
+  ramp.changes = {SettingChange("groups.chain.gravity", {0.0, -spec.g_c}, true)};
   s.stages = {ramp, StageSpec{"rest", {}, {}}};
-  Simulation sim = study::in_memory_simulation(std::move(s));
+  Simulation sim = study::in_memory_simulation(std::move(s), patch);
   World& w = sim.world();
   res.dt = w.dt;
   const double y_layers0 = res.yb + spec.wall_base_height;
@@ -210,7 +207,8 @@ LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const 
   return res;
 }
 
-MoveResult run_move(const sample::Prepared& smp, const LoadResult& load, const MoveSpec& spec, const Progress& progress) {
+MoveResult run_move(const sample::Prepared& smp, const LoadResult& load, const MoveSpec& spec,
+                    const ScenePatchPtr& patch, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   MoveResult res;
   res.spec = spec;
@@ -219,7 +217,7 @@ MoveResult run_move(const sample::Prepared& smp, const LoadResult& load, const M
   Scene s = wall_scene(smp, load.spec, chain);
   StageSpec mv{"move", {}, {}};
   s.stages = {mv};
-  Simulation sim = study::in_memory_simulation(std::move(s));
+  Simulation sim = study::in_memory_simulation(std::move(s), patch);
   World& w = sim.world();
   w = load.rest.world;  // the at-rest state, g_c at its target
   const double H = load.height, L = load.xr - load.xl;

@@ -84,7 +84,9 @@ using Progress = std::function<void(const std::string&)>;
 // The scene of the tests (walls, materials, groups, the chain), from the prepared sample.
 Scene wall_scene(const sample::Prepared& smp, const LoadSpec& spec, std::size_t& chain_grains);
 
-LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const Progress& progress = nullptr);
+// patch: the study's reading and --set (study::Options::patch), here and in run_move.
+LoadResult run_loading(const sample::Prepared& smp, const LoadSpec& spec, const ScenePatchPtr& patch,
+                       const Progress& progress = nullptr);
 
 struct MoveSpec {
   std::string name;       // "passive", "active_half_speed", ...
@@ -119,7 +121,7 @@ struct MoveResult {
 
 // Runs one move from the at-rest state of `load`.
 MoveResult run_move(const sample::Prepared& smp, const LoadResult& load, const MoveSpec& spec,
-                    const Progress& progress = nullptr);
+                    const ScenePatchPtr& patch, const Progress& progress = nullptr);
 
 // Lateral pressure on the moving wall in n_layers over [y0, y1] (thesis 5.6): its grain
 // contacts' normal forces whose contact point lies in a layer, over the layer's thickness.

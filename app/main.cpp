@@ -1,5 +1,6 @@
 // dem2d: a verification-first 2D DEM solver for dry granular soils.
 #include "cli/commands.hpp"
+#include "core/build_info.hpp"
 #include "core/types.hpp"
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -9,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dem2d: 2D discrete element solver for dry granular soils (disks, stick-slip friction, "
                "rolling resistance), verification-first.\nSI units throughout."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(DEM2D_VERSION) + " (" DEM2D_GIT_COMMIT ")");
+  app.set_version_flag("--version", std::string(build_version()) + " (" + build_commit() + ")");
   dem2d::cli::add_run(app);
   dem2d::cli::add_verify(app);
   dem2d::cli::add_bench(app);

@@ -117,14 +117,11 @@ void add_reproduce(CLI::App& app) {
       throw InputError("reproduce: --plan, --run and --assemble take one study, not all");
     if (a->size != "smoke" && a->size != "full")
       throw InputError(fmt::format("reproduce: --size {}; expected smoke or full", a->size));
-    // the reading and --set: parsed and checked once, installed for every scene of the runs
+    // the reading and --set: parsed and checked once, carried by the options to every scene of the runs
     const study::Reading reading = study::load_reading(a->reading);
     std::vector<std::string> settings = reading.settings;
     settings.insert(settings.end(), a->sets.begin(), a->sets.end());
-    std::vector<SceneSetting> parsed;
-    for (const auto& s : settings) parsed.push_back(parse_scene_setting(s));
-    std::optional<ScenePatchScope> patch;
-    if (!parsed.empty()) patch.emplace(parsed);
+    const ScenePatchPtr patch = settings.empty() ? nullptr : ScenePatch::from_texts(settings);
     bool ok = true, missing = false;
     // a run made at other settings, or with the headline runs only, is not this run
     std::string key = step && a->plan ? "" : study::run_key();
@@ -140,6 +137,7 @@ void add_reproduce(CLI::App& app) {
                                                    : study::reading_report_folder(reports, reading.name, s->name);
       o.reading = reading.name;
       o.settings = settings;
+      o.patch = patch;
       o.headline_only = a->headline_only;
       o.reuse_sample = a->reuse_sample;
       o.progress = !a->quiet;
