@@ -1,38 +1,43 @@
 #include "contact/contact_param_table.hpp"
 
+#include "contact/contact_param_groups.hpp"
+#include "core/types.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
 namespace dem2d {
 
+namespace {
+
+// The order of docs/scenes.md's contact keys, which the checkpoint columns, the recipe keys
+// and every message that lists the keys have always had. It interleaves the groups (the
+// stiffnesses kn, ks before the dampings nu_n, nu_s), so the table merges the groups' rows
+// into it rather than laying them end to end.
+constexpr const char* documented_order[] = {"kn",   "ks",   "nu_n",           "nu_s", "mu_s",
+                                            "mu_k", "rolling_damping", "psi",  "rolling_stiffness"};
+
+}  // namespace
+
 const std::vector<ContactParamRow>& contact_param_table() {
-  using P = ContactParams;
-  static const std::vector<ContactParamRow> rows = {
-      // linear spring + dashpot, thesis eq. 2.5, 3.3
-      {"kn", ContactLaw::normal, [](P& p) -> double& { return p.normal.kn; }, "N/m per m", 0.0, true,
-       "a positive normal stiffness kn in N/m per m", MixRule::arithmetic_mean},
-      // tangential spring, thesis eq. 2.9, 3.7
-      {"ks", ContactLaw::tangential, [](P& p) -> double& { return p.tangential.ks; }, "N/m per m", 0.0, false,
-       "a tangential stiffness ks >= 0 in N/m per m", MixRule::arithmetic_mean},
-      {"nu_n", ContactLaw::normal, [](P& p) -> double& { return p.normal.nu_n; }, "kg/s per m", 0.0, false,
-       "a normal damping nu_n >= 0 in kg/s per m", MixRule::arithmetic_mean},
-      // tangential dashpot, thesis eq. 3.5
-      {"nu_s", ContactLaw::tangential, [](P& p) -> double& { return p.tangential.nu_s; }, "kg/s per m", 0.0, false,
-       "a tangential damping nu_s >= 0 in kg/s per m", MixRule::arithmetic_mean},
-      // Coulomb threshold; stick-slip's upper bound, thesis eq. 3.8
-      {"mu_s", ContactLaw::tangential, [](P& p) -> double& { return p.tangential.mu_s; }, "-", 0.0, false,
-       "a static friction coefficient mu_s >= 0", MixRule::arithmetic_mean},
-      // stick-slip's drop to (2 mu_k - mu_s) Fn, thesis eq. 3.8; mu_k <= mu_s is checked apart
-      {"mu_k", ContactLaw::tangential, [](P& p) -> double& { return p.tangential.mu_k; }, "-", 0.0, false,
-       "a kinetic friction coefficient mu_k >= 0", MixRule::arithmetic_mean},
-      // D_r of the viscous rolling law, thesis eq. 2.17
-      {"rolling_damping", ContactLaw::rolling, [](P& p) -> double& { return p.rolling.damping; }, "N m s per m",
-       0.0, false, "a rolling damping >= 0 in N m s per m", MixRule::arithmetic_mean},
-      // shift coefficient of the shifted-normal law, thesis eq. 4.6
-      {"psi", ContactLaw::rolling, [](P& p) -> double& { return p.rolling.psi; }, "-", 0.0, false,
-       "a rolling shift coefficient psi >= 0", MixRule::arithmetic_mean},
-      // k_r = rolling_stiffness ks r_eff^2 (Iwashita and Oda 1998, contact/rolling_shifted_normal.hpp)
-      {"rolling_stiffness", ContactLaw::rolling, [](P& p) -> double& { return p.rolling.stiffness; }, "-", 0.0,
-       true, "a positive rolling stiffness factor (k_r = factor * ks * r_eff^2)", MixRule::arithmetic_mean},
-  };
-  return rows;
+  static const std::vector<ContactParamRow> table = [] {
+    std::vector<ContactParamRow> all;
+    for (const auto* g : {&normal_param_rows(), &tangential_param_rows(), &rolling_param_rows()})
+      all.insert(all.end(), g->begin(), g->end());
+    std::vector<ContactParamRow> t;
+    for (const char* k : documented_order) {
+      const auto it = std::find_if(all.begin(), all.end(), [&](const ContactParamRow& r) { return !std::strcmp(r.key, k); });
+      if (it == all.end()) throw std::logic_error(fmt::format("contact parameter '{}' has no group row", k));
+      t.push_back(*it);
+    }
+    if (t.size() != all.size())
+      throw std::logic_error("a group's contact parameter row is missing from the documented order");
+    return t;
+  }();
+  return table;
 }
 
 const ContactParamRow* find_contact_param(const std::string& key) {
@@ -48,6 +53,13 @@ const std::vector<std::string>& contact_param_keys() {
     return k;
   }();
   return keys;
+}
+
+void validate_contact(const ContactParams& p, const std::string& what) {
+  for (const auto& r : contact_param_table())
+    if (!r.in_range(r.get(p))) throw InputError(fmt::format("{}: {} = {}: expected {}", what, r.key, r.get(p), r.expected));
+  for (const std::string& problem : {validate(p.normal), validate(p.tangential), validate(p.rolling)})
+    if (!problem.empty()) throw InputError(what + ": " + problem);
 }
 
 double mix_value(MixRule rule, double a, double b) {

@@ -1,6 +1,7 @@
 #include "sample/isotropic_compression.hpp"
 #include "scene/single_group_scene.hpp"
 
+#include "contact/contact_param_table.hpp"
 #include "measure/packing.hpp"
 #include "sample/placement.hpp"
 #include "sample/voivret_psd.hpp"
@@ -190,13 +191,8 @@ void validate(const Recipe& r) {
   need(r.max_time > 0 && std::isfinite(r.max_time), "max_time", r.max_time, "> 0 s");
   need(r.inertial_number > 0 && std::isfinite(r.inertial_number), "inertial_number",
        r.inertial_number, "> 0 (1e-3: quasi-static)");
-  need(r.contact.normal.kn > 0, "kn", r.contact.normal.kn, "> 0 N/m per m");
-  need(r.contact.normal.nu_n >= 0, "nu_n", r.contact.normal.nu_n, ">= 0 kg/s per m");
-  need(r.contact.tangential.ks >= 0, "ks", r.contact.tangential.ks, ">= 0 N/m per m");
-  need(r.contact.tangential.nu_s >= 0, "nu_s", r.contact.tangential.nu_s, ">= 0 kg/s per m");
-  need(r.contact.tangential.mu_s >= 0, "mu_s", r.contact.tangential.mu_s, ">= 0");
-  need(r.contact.tangential.mu_k >= 0 && r.contact.tangential.mu_k <= r.contact.tangential.mu_s,
-       "mu_k", r.contact.tangential.mu_k, "in [0, mu_s]");
+  // the contact values: their rows' ranges and their groups' rules, as for a scene's material
+  validate_contact(r.contact, "recipe");
 }
 
 Prepared compress_isotropic(const Recipe& rc, bool progress) {

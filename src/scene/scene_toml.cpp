@@ -323,13 +323,11 @@ void read_contact(const Tbl& t, ContactParams& p) {
 // The checks that involve more than one key. `what` names the owner ("materials.sand").
 void check_contact(const Ctx& c, const toml::node* n, const std::string& what,
                    const ContactParams& p) {
-  if (!(p.normal.kn > 0))
-    fail(c, n, what + ": kn = " + fmt_double(p.normal.kn) +
-                   ": a positive normal stiffness kn (N/m per m) is required");
-  if (p.tangential.mu_k > p.tangential.mu_s)
-    fail(c, n, what + ": mu_k = " + fmt_double(p.tangential.mu_k) + " > mu_s = " +
-                   fmt_double(p.tangential.mu_s) +
-                   ": the kinetic friction coefficient must not exceed the static one");
+  try {
+    validate_contact(p, what);
+  } catch (const InputError& e) {
+    fail(c, n, e.what());
+  }
 }
 
 template <class T>
