@@ -2,7 +2,7 @@
 // attribute but the checksum and every dataset with its attributes (the "columns" that name
 // its values), by name and value. Data written into space
 // that an older checkpoint still names on disk (HDF5 reuses freed space) changes it, so such
-// a checkpoint is refused on resume (run/simulation.cpp, verified_checkpoint).
+// a checkpoint is refused on resume (run/checkpoint.cpp, complete_checkpoint).
 #pragma once
 #include "io/h5_file.hpp"
 
