@@ -16,7 +16,7 @@ BOOST_AUTO_TEST_CASE(step_above_critical_is_caught_with_step_and_grain) {
   // rows: pile at 1.2 and 0.95 dt_crit, pressed pair at 1.2 dt_crit and at 1.2 x the
   // central-difference step, undamped pair at 0.95, the damped pair at 0.95 x the
   // central-difference step unforced (refused) and forced, damped pair at 0.95 and 0.85, pair
-  // with friction at 0.85 and 0.9 (stability_study.cpp)
+  // with friction at 0.85 and 0.9 (stability/step_above_critical.cpp)
   BOOST_REQUIRE(sec.rows.size() == 11u);
   const StabilityRow& above = sec.rows[0];  // the pile of 100 disks at dt = 1.2 dt_crit
   BOOST_TEST(above.setting.find("dt = 1.2 dt_crit") != std::string::npos, above.setting);
