@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dem2d: 2D discrete element solver for dry granular soils (disks, stick-slip friction, "
                "rolling resistance), verification-first.\nSI units throughout."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(build_version()) + " (" + build_commit() + ")");
+  app.set_version_flag("--version", std::string(dem2d::build_version()) + " (" + dem2d::build_commit() + ")");
   dem2d::cli::add_run(app);
   dem2d::cli::add_verify(app);
   dem2d::cli::add_bench(app);

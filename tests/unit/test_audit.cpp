@@ -421,6 +421,8 @@ BOOST_AUTO_TEST_CASE(a_patch_reaches_only_the_scenes_it_is_given_to) {
   g.r = {1.0e-3, 1.0e-3};
   SingleGroupSpec spec{"(test)", "two grains", "sand", 2600.0, ContactParams{}, TangentialLawKind::stick_slip,
                        RollingLawKind::shifted_normal};
+  spec.contact.normal.kn = 1e7;
+  spec.contact.tangential.ks = 1e6;
   spec.contact.rolling.psi = 0.5;
   Scene two = single_group_scene(spec, g);
   two.stages = {StageSpec{"hold", {}, {}}};
