@@ -5,7 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "core/types.hpp"
-#include "validation/biaxial/mohr_fit.hpp"
+#include "validation/cell/mohr_fit.hpp"
 #include "validation/stress_path/stress_path_study.hpp"
 
 #include <cmath>
@@ -86,9 +86,9 @@ BOOST_AUTO_TEST_CASE(buct_failure_is_the_rankine_active_state_of_a_rigid_plastic
 BOOST_AUTO_TEST_CASE(buct_envelope_of_three_rigid_plastic_tests_has_their_angle_and_no_cohesion) {
   const double phi = 25.0;
   const double K = std::pow(std::tan((45.0 - 0.5 * phi) * deg), 2);
-  std::vector<biaxial::Circle> cs;
+  std::vector<cell::Circle> cs;
   for (double s0 : {180e3, 370e3, 550e3}) cs.push_back(dem2d::stress_path::summarise_buct(rigid_plastic_buct(s0, K), "own").circles[0]);
-  const biaxial::Envelope e = biaxial::fit_envelope(cs);
+  const cell::Envelope e = cell::fit_envelope(cs);
   BOOST_CHECK_CLOSE(e.phi_deg, phi, 1e-9);
   BOOST_CHECK_SMALL(e.c, 1e-6);  // [Pa]
 }

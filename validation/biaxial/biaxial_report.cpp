@@ -3,8 +3,8 @@
 // here comes from the StudyResult of the run; the thesis's numbers come from the constants
 // in biaxial_study.cpp through the metrics.
 #include "validation/biaxial/biaxial_study.hpp"
-#include "validation/biaxial/mohr_plot.hpp"
 #include "validation/biaxial/row_series.hpp"
+#include "validation/cell/mohr_plot.hpp"
 
 #include "io/h5_file.hpp"
 #include "plot/gnuplot.hpp"
@@ -157,7 +157,7 @@ void write_h5(const StudyResult& R, const std::string& path, const std::string& 
         v.push_back(peak ? s.sigma3_peak : s.sigma3_res);
       }
     f.write("/mohr/" + name, v, 2);
-    const Envelope& e = peak ? R.peak : R.residual;
+    const cell::Envelope& e = peak ? R.peak : R.residual;
     f.set_attr("/mohr/" + name, "columns", "sigma1,sigma3");
     f.set_attr("/mohr/" + name, "phi_deg", e.phi_deg);
     f.set_attr("/mohr/" + name, "c", e.c);
@@ -658,7 +658,7 @@ study::Text write_report(const StudyResult& R, double wall_s) {
 
   // Figs. 3.19, 3.20: the three main tests
   std::vector<plot::Line> q, ev;
-  std::vector<Circle> pk, rs;
+  std::vector<cell::Circle> pk, rs;
   std::vector<std::string> labels;
   int c = 0;
   const TestResult* mid = nullptr;
@@ -679,8 +679,8 @@ study::Text write_report(const StudyResult& R, double wall_s) {
                    dir + "/fig_3_19_q_axial.png", false, false, "deviatoric stress against axial strain");
   plot::plot_lines(ev, "axial strain [%]", "volumetric strain (dilation > 0) [%]",
                    dir + "/fig_3_20_volumetric_axial.png", false, false, "volumetric strain against axial strain");
-  plot_mohr({{"", pk, labels, R.peak}}, "Mohr circles at peak", dir + "/fig_3_20_mohr_peak.png");
-  plot_mohr({{"", rs, labels, R.residual}},
+  cell::plot_mohr({{"", pk, labels, R.peak}}, "Mohr circles at peak", dir + "/fig_3_20_mohr_peak.png");
+  cell::plot_mohr({{"", rs, labels, R.residual}},
             fmt::format("Mohr circles at the residual state (last {:.0f} % of axial strain)", 100 * R.residual_window),
             dir + "/fig_5_23_mohr_residual.png");
 

@@ -1,8 +1,9 @@
 #include "validation/biaxial/biaxial_study.hpp"
-#include "validation/biaxial/biaxial_recipe.hpp"
+#include "validation/biaxial/biaxial_spec.hpp"
 
 #include "measure/stress_tensor.hpp"
 #include "sample/sample_file.hpp"
+#include "validation/cell/sample_recipe.hpp"
 #include "validation/study/job_pool.hpp"
 #include "validation/study/progress.hpp"
 #include "validation/study/report_writer.hpp"
@@ -42,7 +43,7 @@ constexpr double thesis_phi_c = thesis::phi_c;
 // The rate check runs the middle confinement at this fraction of the rate (slower: if the
 // result does not move, the chosen rate is already in the quasi-static limit).
 constexpr double rate_check_factor = 0.5;
-// The time-step check halves eps (biaxial_recipe.hpp) on the smoke sample.
+// The time-step check halves eps (biaxial_spec.hpp) on the smoke sample.
 constexpr double eps_check_factor = 0.5;
 
 struct Plan {
@@ -50,7 +51,7 @@ struct Plan {
   double residual_window = 0;
 };
 
-Plan plan_for(const std::string& size) { return {recipe_for(size), residual_window}; }
+Plan plan_for(const std::string& size) { return {cell::recipe_for(size), residual_window}; }
 
 TestSpec base_spec(const std::string& size, double sigma3) { return test_spec_for(size, sigma3); }
 
@@ -459,22 +460,22 @@ study::Report run(const Options& opt) {
   R.tests = run_jobs(jobs, opt);
   for (std::size_t k = 0; k < jobs.size(); ++k) R.summaries.push_back(summarise(R.tests[k], jobs[k].role, plan.residual_window));
 
-  std::vector<Circle> pk, rs;
+  std::vector<cell::Circle> pk, rs;
   for (const auto& s : R.summaries)
     if (s.role == "main") {
       pk.push_back({s.sigma1_peak, s.sigma3_peak});
       rs.push_back({s.sigma1_res, s.sigma3_res});
     }
-  R.peak = fit_envelope(pk);
-  R.residual = fit_envelope(rs);
+  R.peak = cell::fit_envelope(pk);
+  R.residual = cell::fit_envelope(rs);
   {
-    std::vector<Circle> pi;
+    std::vector<cell::Circle> pi;
     for (const auto& s : R.summaries)
       if (s.role == "main") pi.push_back({s.sigma1_peak_initial, s.sigma3_peak_initial});
-    R.peak_initial = fit_envelope(pi);
+    R.peak_initial = cell::fit_envelope(pi);
     // phi_c read at fixed axial strains: circles of the mean stresses over eps +- 1 %
     for (double e : {0.10, 0.15, 0.20, 0.30}) {
-      std::vector<Circle> cs;
+      std::vector<cell::Circle> cs;
       for (std::size_t k = 0; k < R.summaries.size(); ++k) {
         if (R.summaries[k].role != "main") continue;
         double s1 = 0, s3 = 0, n = 0;
@@ -484,12 +485,12 @@ study::Report run(const Options& opt) {
       }
       if (cs.size() >= 2) {
         R.phi_c_strains.push_back(e);
-        R.phi_c_at_strain.push_back(fit_envelope(cs).phi_deg);
+        R.phi_c_at_strain.push_back(cell::fit_envelope(cs).phi_deg);
       }
     }
   }
-  R.phi_peak_c0 = fit_phi_cohesionless_deg(pk);
-  R.phi_res_c0 = fit_phi_cohesionless_deg(rs);
+  R.phi_peak_c0 = cell::fit_phi_cohesionless_deg(pk);
+  R.phi_res_c0 = cell::fit_phi_cohesionless_deg(rs);
   R.checks = evaluate_checks(R);
   R.metrics = make_metrics(R);
   study::Report rep;

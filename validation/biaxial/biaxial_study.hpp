@@ -8,7 +8,7 @@
 #pragma once
 #include "sample/isotropic_compression.hpp"
 #include "validation/biaxial/biaxial_test.hpp"
-#include "validation/biaxial/mohr_fit.hpp"
+#include "validation/cell/mohr_fit.hpp"
 #include "validation/study/study.hpp"
 
 #include <string>
@@ -62,8 +62,8 @@ struct StudyResult {
   bool sample_reused = false;
   std::vector<TestResult> tests;         // main tests (ascending sigma_3), then the checks
   std::vector<TestSummary> summaries;    // aligned with tests
-  Envelope peak, residual;
-  Envelope peak_initial;                 // peak envelope with the stresses on the initial dimensions
+  cell::Envelope peak, residual;
+  cell::Envelope peak_initial;           // peak envelope with the stresses on the initial dimensions
   // residual envelope read at fixed axial strains (mean over +-1 % around each)
   std::vector<double> phi_c_at_strain, phi_c_strains;
   double phi_peak_c0 = 0, phi_res_c0 = 0;  // the same with c = 0 imposed

@@ -9,20 +9,13 @@
 #pragma once
 #include "contact/contact_params.hpp"
 #include "sample/isotropic_compression.hpp"
+#include "validation/cell/table_3_3_contact.hpp"
 
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace dem2d::biaxial {
-
-// Thesis Table 3.3 with the stick-slip law (mu_s 0.5, mu_k 0.4) and the shifted-normal
-// rolling resistance psi = 0.5 (thesis eq. 4.5-4.6, used from chapter 4 on).
-ContactParams table_3_3_contact();
-// The walls: Table 3.3 stiffness and damping, frictionless and without rolling resistance
-// (rigid smooth platens and lateral walls, so sigma_1 and sigma_3 stay the principal stresses
-// the walls measure). The thesis does not say; this is our choice.
-ContactParams smooth_wall_contact();
 
 enum class StressPath {
   compression,        // CBCT: delta sigma_1 > 0, delta sigma_3 = 0
@@ -45,8 +38,8 @@ struct TestSpec {
   double max_lateral_strain = 0.15;
   double eps = 0.1;              // dt = eps sqrt(m_min / kn) (thesis eq. 2.27)
   double record_every = 2.5e-4;  // axial strain between two recorded rows
-  ContactParams grain_contact = table_3_3_contact();
-  ContactParams wall_contact = smooth_wall_contact();
+  ContactParams grain_contact = cell::table_3_3_contact();
+  ContactParams wall_contact = cell::smooth_wall_contact();
   // The lever radius of eq. 4.6 for two grains (contact/rolling_shifted_normal.hpp).
   RollingLeverKind lever = RollingLeverKind::harmonic;
   // The rolling law: the elastic-plastic spring capped at lambda Fn (the headline), or eq. 4.5

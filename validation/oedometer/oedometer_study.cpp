@@ -1,7 +1,7 @@
 #include "validation/oedometer/oedometer_study.hpp"
 
-#include "validation/biaxial/biaxial_recipe.hpp"
-#include "validation/biaxial/biaxial_test.hpp"
+#include "validation/cell/sample_recipe.hpp"
+#include "validation/cell/table_3_3_contact.hpp"
 #include "validation/study/job_pool.hpp"
 #include "validation/study/progress.hpp"
 #include "validation/study/report_writer.hpp"
@@ -57,8 +57,8 @@ TestSpec base_spec(const std::string& name, std::vector<double> path, double rat
   s.stress_rate = rate;
   s.record_every = record_every;
   s.eps = study_eps;
-  s.grain_contact = biaxial::table_3_3_contact();
-  s.wall_contact = biaxial::smooth_wall_contact();
+  s.grain_contact = cell::table_3_3_contact();
+  s.wall_contact = cell::smooth_wall_contact();
   return s;
 }
 
@@ -163,7 +163,7 @@ study::Report run(const Options& opt) {
   const bool full = opt.size == "full";
   omp_set_num_threads(1);  // the preparation on one thread, as the biaxial study
   {
-    study::SampleUse u = study::prepared_sample(biaxial::recipe_for(opt.size), opt.out + "/sample.h5", opt, "oedometer");
+    study::SampleUse u = study::prepared_sample(cell::recipe_for(opt.size), opt.out + "/sample.h5", opt, "oedometer");
     R.sample = std::move(u.sample);
     R.sample_reused = u.reused;
     R.prep_wall_s = u.wall_s;
@@ -387,7 +387,7 @@ study::Report run(const Options& opt) {
   x.title = "Oedometer: K0 through loading-unloading cycles, fabric and forces (thesis 4.3-4.5, Figs 4.4-4.9)";
   const sample::Recipe& rc = R.sample.recipe;
   x.setup = fmt::format(
-      "Sample: the biaxial study's recipe (`validation/biaxial/biaxial_recipe.hpp`, the same function): Voivret sizes "
+      "Sample: the biaxial study's recipe (`validation/cell/sample_recipe.hpp`, the same function): Voivret sizes "
       "(a = b = 1) with d in [{:.0f}, {:.0f}] mm, {} grains in a {:.1f} x {:.1f} mm box, isotropic compression at {:.0f} kPa "
       "with mu = 0 and g = 0 (thesis 4.3.2: \"the simulation parameter are taken the same as for the biaxial test\"). "
       "The thesis's \"dmax = 2dmin = 1mm\" reads two ways (d in [0.5, 1] or [1, 2] mm); the catalogue keeps d in [1, 2] mm, "

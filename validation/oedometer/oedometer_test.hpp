@@ -24,8 +24,8 @@ struct TestSpec {
   double stress_rate = 450e3;        // [Pa/s] |d sigma_target / dt|
   double eps = 0.1;                  // dt = eps sqrt(m_min / kn) (thesis eq. 2.27)
   double record_every = 0.5e3;       // [Pa] of target stress between two recorded rows
-  ContactParams grain_contact;       // Table 3.3 (biaxial::table_3_3_contact)
-  ContactParams wall_contact;        // smooth walls (biaxial::smooth_wall_contact)
+  ContactParams grain_contact;       // Table 3.3 (cell::table_3_3_contact)
+  ContactParams wall_contact;        // smooth walls (cell::smooth_wall_contact)
   // Rough plate and bottom: they get the grains' friction (mu_s, mu_k, ks, nu_s); the side
   // walls stay smooth (the K0 condition). A sensitivity run; the study's cell is smooth.
   bool rough_plates = false;

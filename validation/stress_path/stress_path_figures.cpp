@@ -4,8 +4,8 @@
 
 #include "io/h5_file.hpp"
 #include "plot/pictures.hpp"
-#include "validation/biaxial/mohr_plot.hpp"
 #include "validation/biaxial/row_series.hpp"
+#include "validation/cell/mohr_plot.hpp"
 
 #include <fmt/format.h>
 
@@ -99,7 +99,7 @@ void draw_figures(const StudyResult& R) {
   }
   // Fig. 5.23: Mohr circles at failure and the envelopes
   {
-    biaxial::MohrSet cb{"CBCT peak", {}, {}, R.cbct_peak}, bu{"BUCT at q_max", {}, {}, R.buct_own[0]};
+    cell::MohrSet cb{"CBCT peak", {}, {}, R.cbct_peak}, bu{"BUCT at q_max", {}, {}, R.buct_own[0]};
     for (const auto& s : R.cbct_sum) {
       cb.circles.push_back({s.sigma1_peak, s.sigma3_peak});
       cb.labels.push_back(fmt::format("sigma_3 = {:.0f} kPa", s.sigma3_target / 1e3));
@@ -109,7 +109,7 @@ void draw_figures(const StudyResult& R) {
         bu.circles.push_back(s.circles[0]);
         bu.labels.push_back(fmt::format("sigma_0 = {:.1f} kPa", s.sigma0 / 1e3));
       }
-    biaxial::plot_mohr({cb, bu}, "Mohr circles at failure: CBCT (peak) and BUCT (largest q)", dir + "/fig_5_23_mohr.png");
+    cell::plot_mohr({cb, bu}, "Mohr circles at failure: CBCT (peak) and BUCT (largest q)", dir + "/fig_5_23_mohr.png");
   }
   // Fig. 5.20 (ours): the measured paths in the p-q plane
   {

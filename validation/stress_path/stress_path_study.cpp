@@ -2,7 +2,8 @@
 
 #include "measure/stress_tensor.hpp"
 #include "sample/sample_file.hpp"
-#include "validation/biaxial/biaxial_recipe.hpp"
+#include "validation/biaxial/biaxial_spec.hpp"
+#include "validation/cell/sample_recipe.hpp"
 #include "validation/study/job_pool.hpp"
 #include "validation/study/progress.hpp"
 #include "validation/study/report_writer.hpp"
@@ -32,7 +33,7 @@ constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
 // BUCT (thesis 5.9.2 gives no rate): the lateral target falls by sigma_0 in 0.5 s. Failure
 // comes near sigma_3 = K_a sigma_0 (about 0.3 sigma_0), after about 0.35 s, about three
 // times the CBCT's time to its peak; past it the lateral walls move out at most at the
-// CBCT's strain rate (biaxial_recipe.hpp), so both paths deform at most equally fast.
+// CBCT's strain rate (validation/biaxial/biaxial_spec.hpp), so both paths deform at most equally fast.
 constexpr double unloading_rate = 2.0;  // [1/s]
 // A floor on the target that failure always comes well above (K_a of phi < 64 deg).
 constexpr double lateral_floor = 0.05;
@@ -69,7 +70,7 @@ Envelope fit_or_nan(const std::vector<Circle>& cs) {
   e.phi_deg = e.c = e.phi_se_deg = e.c_se = e.r2 = nan_v;
   if (ok.size() < 2) return e;
   try {
-    return biaxial::fit_envelope(ok);
+    return cell::fit_envelope(ok);
   } catch (const InputError&) {
     return e;
   }
@@ -182,7 +183,7 @@ std::vector<TestResult> run_jobs(const std::vector<Job>& jobs, const sample::Pre
 // The sample: ours when kept (--reuse-sample), else the biaxial study's beside this report
 // when it holds the same recipe (thesis 5.9.2: "the same samples"), else prepared.
 study::SampleUse sample_for(const study::Options& opt) {
-  const sample::Recipe rc = biaxial::recipe_for(opt.size);
+  const sample::Recipe rc = cell::recipe_for(opt.size);
   const std::string own = opt.out + "/sample.h5";
   const std::string theirs =
       (std::filesystem::path(opt.out) / ".." / "biaxial" / "sample.h5").lexically_normal().string();
@@ -494,7 +495,7 @@ study::Text words(const StudyResult& R) {
     if (s.set == "thesis") th_s0 += (th_s0.empty() ? "" : ", ") + kpa(s.sigma0);
   }
   x.setup = fmt::format(
-      "Sample: the biaxial study's (`validation/biaxial/biaxial_recipe.hpp`, the same function, so the same bits): {} "
+      "Sample: the biaxial study's (`validation/cell/sample_recipe.hpp`, the same function, so the same bits): {} "
       "grains, d in [{:.0f}, {:.0f}] mm, isotropic compression at {:.0f} kPa with mu = 0{}. Contacts: Table 3.3 with "
       "the stick-slip law and the shifted-normal rolling resistance (psi = 0.5 as the thesis writes it, unless the reading in the header sets another), smooth walls, as the biaxial study.\n\n"
       "**CBCT** (path OA of Fig. 5.20): the biaxial study's test at sigma_3 = 50, 100 and 150 kPa (consolidation to "

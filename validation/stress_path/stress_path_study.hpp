@@ -12,7 +12,7 @@
 #include "sample/isotropic_compression.hpp"
 #include "validation/biaxial/biaxial_study.hpp"
 #include "validation/biaxial/biaxial_test.hpp"
-#include "validation/biaxial/mohr_fit.hpp"
+#include "validation/cell/mohr_fit.hpp"
 #include "validation/study/study.hpp"
 
 #include <string>
@@ -30,8 +30,8 @@ inline constexpr double kp_30 = 3.0, ka_30 = 0.33, ka_20 = 0.49, ka_25 = 0.41;
 inline constexpr double wall_ka = 0.4, wall_kp = 3.0;
 }  // namespace thesis
 
-using biaxial::Circle;
-using biaxial::Envelope;
+using cell::Circle;
+using cell::Envelope;
 using biaxial::TestResult;
 
 // A BUCT reduced to the numbers of the report. "Failure" of a curve without a peak is picked

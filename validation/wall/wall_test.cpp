@@ -2,7 +2,7 @@
 
 #include "measure/packing.hpp"
 #include "scene/single_group_scene.hpp"
-#include "validation/biaxial/biaxial_test.hpp"
+#include "validation/cell/table_3_3_contact.hpp"
 #include "validation/study/stage_run.hpp"
 
 #include <fmt/format.h>
@@ -57,7 +57,7 @@ std::vector<double> wall_layer_pressures(const World& w, double y0, double y1) {
 
 Scene wall_scene(const sample::Prepared& smp, const LoadSpec& spec, std::size_t& chain_grains) {
   const sample::Recipe& rc = smp.recipe;
-  Scene s = single_group_scene({"(retaining wall)", "retaining wall", "sand", rc.density, biaxial::table_3_3_contact(),
+  Scene s = single_group_scene({"(retaining wall)", "retaining wall", "sand", rc.density, cell::table_3_3_contact(),
                                 TangentialLawKind::stick_slip, RollingLawKind::shifted_normal,
                                 RollingLeverKind::harmonic},
                                smp.grains);
@@ -70,7 +70,7 @@ Scene wall_scene(const sample::Prepared& smp, const LoadSpec& spec, std::size_t&
   const double xl = smp.walls[sample::wall_left].a.x(), xr = smp.walls[sample::wall_right].a.x();
   const double yb = smp.walls[sample::wall_bottom].a.y(), yt = smp.walls[sample::wall_top].a.y();
   const double e = 3.0 * rc.dmax, top = yt + 0.5 * (yt - yb);  // the walls reach well above the surface
-  const ContactParams smooth = biaxial::smooth_wall_contact();
+  const ContactParams smooth = cell::smooth_wall_contact();
   // Fig. 5.7: the retaining wall from H_b up, below it a fixed segment of the same line
   s.walls.push_back(fixed_wall("retaining_wall", {xl, yb + spec.wall_base_height}, {xl, top}, smooth));
   s.walls.push_back(fixed_wall("wall_base", {xl, yb - e}, {xl, yb + spec.wall_base_height}, smooth));

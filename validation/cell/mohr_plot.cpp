@@ -1,4 +1,5 @@
-#include "validation/biaxial/mohr_plot.hpp"
+// The Mohr circle figure (mohr_plot.hpp).
+#include "validation/cell/mohr_plot.hpp"
 
 #include "core/types.hpp"
 #include "plot/gnuplot.hpp"
@@ -9,7 +10,7 @@
 #include <cmath>
 #include <iterator>
 
-namespace dem2d::biaxial {
+namespace dem2d::cell {
 
 namespace {
 const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a"};
@@ -74,4 +75,4 @@ void plot_mohr(const std::vector<MohrSet>& sets, const std::string& title, const
   plot::render(f, fmt::to_string(b), set, plot);
 }
 
-}  // namespace dem2d::biaxial
+}  // namespace dem2d::cell

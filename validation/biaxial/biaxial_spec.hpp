@@ -1,18 +1,12 @@
-// The sample and the test of the biaxial study (thesis 3.7) at each study size: the recipe of
-// its isotropic compression and the spec of its tests. The oedometer study prepares the same
-// sample (thesis 4.3.2: "The simulation parameter are taken the same as for the biaxial
-// test"); the stress-path study runs the same tests on it (thesis 5.9.2: "The same samples
-// that were used for both tests"), so its CBCT curves are the biaxial study's bits.
+// The tests of the biaxial study (thesis 3.7) at each study size: the spec of a conventional
+// test on the sample of validation/cell/sample_recipe.hpp, which the stress-path study also
+// runs (thesis 5.9.2: "The same samples that were used for both tests").
 #pragma once
-#include "sample/isotropic_compression.hpp"
 #include "validation/biaxial/biaxial_test.hpp"
 
 #include <string>
 
 namespace dem2d::biaxial {
-
-// size: "smoke" (20 x 40 mm, about 430 grains) or "full" (6.12 x 12.24 cm, 4006 grains).
-sample::Recipe recipe_for(const std::string& size);
 
 // Quasi-static loading: inertial number I = eps_dot d_mean sqrt(rho / sigma_3) (GDR MiDi
 // 2004) at the lowest confinement of the study, 50 kPa, where I is largest.

@@ -1,4 +1,5 @@
-#include "validation/biaxial/mohr_fit.hpp"
+// The Mohr-Coulomb envelope fits (mohr_fit.hpp).
+#include "validation/cell/mohr_fit.hpp"
 
 #include "core/types.hpp"
 
@@ -7,7 +8,7 @@
 
 #include <cmath>
 
-namespace dem2d::biaxial {
+namespace dem2d::cell {
 
 namespace {
 
@@ -62,4 +63,4 @@ double fit_phi_cohesionless_deg(const std::vector<Circle>& circles) {
   return std::asin(b) * deg;
 }
 
-}  // namespace dem2d::biaxial
+}  // namespace dem2d::cell
