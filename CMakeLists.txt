@@ -55,6 +55,9 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(tomlplusplus QUIET)
+# JSON of the validation layer (validation/study/json_file.hpp), header-only; the engine's
+# installed headers do not include it, so the dem2d-dev package does not depend on it.
+find_package(nlohmann_json 3.2 REQUIRED)
 
 # Version and commit are written into every output file (as HDF5 attributes).
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -99,7 +102,7 @@ target_include_directories(dem2d_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOUR
   ${HDF5_INCLUDE_DIRS} /usr/include/toml++)
 target_compile_definitions(dem2d_lib PUBLIC DEM2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TOML_EXCEPTIONS=1)
 target_link_libraries(dem2d_lib PUBLIC dem2d_engine Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX
-  ${HDF5_C_LIBRARIES})
+  nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
 target_compile_options(dem2d_lib PRIVATE -Wall -Wextra)
 # The audit's baselines name the instruction set they were made with (one file, so that the
 # rest of the library keeps its compile line).

@@ -217,12 +217,13 @@ BOOST_AUTO_TEST_CASE(malformed_files_are_refused_with_the_reason) {
   BOOST_TEST(contains(with("\"format\": 1", "\"format\": 2"), "format 1"));
   BOOST_TEST(contains(with("\"band_kind\": \"default\"", "\"band_kind\": \"guess\""), "band_kind 'guess'"));
   BOOST_TEST(contains(with("\"band\": 0.1", "\"band\": -0.1"), "expected a number >= 0"));
-  BOOST_TEST(contains(with("\"value\": 1,", "\"value\": \"1\","), "\"value\" is a string; expected a number"));
+  BOOST_TEST(contains(with("\"value\": 1.0,", "\"value\": \"1\","), "\"value\" is a string; expected a number"));
   BOOST_TEST(contains(with("\"band_kind\": \"default\"", "\"band_kind\": \"ensemble_sd\""), "needs \"sd\""));
   BOOST_TEST(contains(with("\"quantities\": [", "\"quantities\": [{\"name\": \"x\", \"value\": 1, \"band\": 1, \"band_kind\": "
                                                 "\"default\", \"band_origin\": \"\"},"),
                       "appears twice"));
   BOOST_TEST(contains(with("}\n", "},\n"), "b.json: line"));
+  BOOST_TEST(contains(with("\"format\": 1,", "\"format\": 1"), "b.json: line 3"));  // the line of the syntax error
   BOOST_TEST(error_of([&] { parse_baseline(good, "b.json"); }).empty());
 }
 
@@ -302,7 +303,7 @@ BOOST_AUTO_TEST_CASE(update_from_one_run_keeps_the_ensembles_sd) {
   r.commit = "abc";
   r.metrics = {{"k0_plateau", 0.43, study::no_value, "-", ""}, {"fresh", 2.0, study::no_value, "-", ""}};
   fs::create_directories(tmp.file("from/three_grains"));
-  study::write_summary_json(r, tmp.file("from/three_grains/summary.json"));
+  study::write_summary(r, tmp.file("from/three_grains/summary.json"));
   Baseline b = base_of({qty("k0_plateau", 0.41, 0.05, "ensemble_sd")});
   b.scope = "three_grains";
   b.quantities[0].sd = 0.1;

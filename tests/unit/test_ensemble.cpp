@@ -12,8 +12,8 @@
 #include "validation/study/ensemble.hpp"
 #include "validation/study/ensemble_stats.hpp"
 #include "validation/study/report_writer.hpp"
+#include "validation/study/json_file.hpp"
 #include "validation/study/run_plan.hpp"
-#include "validation/study/summary_json.hpp"
 #include "validation/study/summary_reader.hpp"
 
 #include <cmath>
@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(spread_mean_sd_t_interval) {
   BOOST_CHECK(std::isnan(u.sd) && std::isnan(u.lo));
 }
 
-BOOST_AUTO_TEST_CASE(summary_json_reads_back_what_is_written) {
+BOOST_AUTO_TEST_CASE(summary_reads_back_what_is_written) {
   TmpDir tmp("dem2d_ens_");
   Report r;
   r.study = "x";
@@ -89,27 +89,31 @@ BOOST_AUTO_TEST_CASE(summary_json_reads_back_what_is_written) {
   r.grains = 431;
   r.wall_s = 12.5;
   r.threads = 2;
-  r.metrics = {{"phi_peak", 35.5005, 29.86, "deg", "a \"quoted\" note\twith tab"}, {"nan_one", study::no_value, study::no_value, "-", ""}};
+  r.metrics = {{"phi_peak", 35.5005, 29.86, "deg", "a \"quoted\" note\twith tab"}, {"nan_one", study::no_value, study::no_value, "-", ""},
+               {"full_bits", 0.1 + 0.2, 1.0 / 3.0, "-", ""}};
   r.checks = {{"c1", true, "detail", true}, {"c2", false, "d2", false}};
   r.items = {{"Fig 3.19", "fig.png", "phi_peak", "differs", "+5.6 deg"}};
-  write_summary_json(r, tmp.file("summary.json"));
-  const Report b = read_summary_json(tmp.file("summary.json"));
+  write_summary(r, tmp.file("summary.json"));
+  const Report b = read_summary(tmp.file("summary.json"));
   BOOST_CHECK_EQUAL(b.study, "x");
   BOOST_CHECK_EQUAL(b.commit, "abc+dirty");
   BOOST_CHECK_EQUAL(b.grains, 431u);
   BOOST_CHECK_EQUAL(b.threads, 2);
-  BOOST_REQUIRE_EQUAL(b.metrics.size(), 2u);
+  BOOST_REQUIRE_EQUAL(b.metrics.size(), 3u);
   BOOST_CHECK_CLOSE(b.metrics[0].value, 35.5005, 1e-9);
   BOOST_CHECK_CLOSE(b.metrics[0].thesis, 29.86, 1e-9);
   BOOST_CHECK_EQUAL(b.metrics[0].note, "a \"quoted\" note\twith tab");
   BOOST_CHECK(std::isnan(b.metrics[1].value));
+  // a metric's value in full, the thesis's with six significant digits (as summaries always had)
+  BOOST_CHECK_EQUAL(b.metrics[2].value, 0.1 + 0.2);
+  BOOST_CHECK_EQUAL(b.metrics[2].thesis, 0.333333);
   BOOST_REQUIRE_EQUAL(b.checks.size(), 2u);
   BOOST_CHECK(b.checks[0].pass && !b.checks[1].pass && !b.checks[1].asserted);
   BOOST_CHECK_EQUAL(b.items[0].file, "fig.png");
   BOOST_CHECK(b.passed());  // c2 fails but is not asserted
-  const std::string e = error_of([] { parse_summary_json("{\"study\": \"x\"}", "bad.json"); });
+  const std::string e = error_of([] { parse_summary("{\"study\": \"x\"}", "bad.json"); });
   BOOST_CHECK(contains(e, "bad.json") && contains(e, "size"));
-  BOOST_CHECK(contains(error_of([] { parse_summary_json("{\"study\": ", "cut.json"); }), "cut.json"));
+  BOOST_CHECK(contains(error_of([] { parse_summary("{\"study\": ", "cut.json"); }), "cut.json: line 1"));
 }
 
 BOOST_AUTO_TEST_CASE(plan_ids_folders_and_lookup) {
@@ -162,12 +166,12 @@ BOOST_AUTO_TEST_CASE(assembly_of_a_toy_ensemble) {
   BOOST_REQUIRE_EQUAL(a.missing.size(), 1u);
   BOOST_CHECK_EQUAL(a.missing[0], "toy/seed_3");
   BOOST_CHECK(a.pass);  // seed 3, whose check fails, is the missing one
-  const Report r = read_summary_json(tmp.file("toy/summary.json"));
+  const Report r = read_summary(tmp.file("toy/summary.json"));
   // summary.json keeps 6 significant digits
-  BOOST_CHECK_CLOSE(metric_value(r.metrics, "seed"), (1 + 2 + 4) / 3.0, 1e-3);
-  const std::string js = slurp(tmp.file("toy/summary.json"));
-  BOOST_CHECK(contains(js, "\"missing\": [\"toy/seed_3\"]"));
-  BOOST_CHECK(contains(js, "\"values\": [1, 2, 4]"));
+  BOOST_CHECK_EQUAL(metric_value(r.metrics, "seed"), 2.33333);
+  const Json js = read_json_file(tmp.file("toy/summary.json"));
+  BOOST_CHECK(js["missing"] == Json::array({"toy/seed_3"}));
+  BOOST_CHECK(js["metrics"][0]["values"] == Json::array({1.0, 2.0, 4.0}));
   const std::string md = slurp(tmp.file("toy/report.md"));
   BOOST_CHECK(contains(md, "Missing runs") && contains(md, "`toy/seed_3`"));
   BOOST_CHECK(contains(md, "| seed | 2.333 +- 1.5 |"));  // mean 7/3, sd 1.528

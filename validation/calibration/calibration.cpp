@@ -5,7 +5,7 @@
 #include "scene/scene_patch.hpp"
 #include "validation/study/commit_stamp.hpp"
 #include "validation/study/ensemble_stats.hpp"
-#include "validation/study/json_value.hpp"
+#include "validation/study/json_file.hpp"
 #include "validation/study/reading.hpp"
 #include "validation/study/report_writer.hpp"
 
@@ -22,7 +22,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 namespace dem2d::calibration {
@@ -129,14 +128,14 @@ Iterate evaluate(const Options& o, double x, int index) {
   const std::string sj = it.folder + "/summary.json";
   const study::Json doc = study::read_json_file(sj);
   const study::Json* found = nullptr;
-  for (const auto& m : doc.array("metrics", sj))
-    if (m.string_or("name", "") == o.metric) found = &m;
+  for (const study::Json& m : study::array_of(doc, "metrics", sj))
+    if (study::string_or(m, "name", "") == o.metric) found = &m;
   if (!found)
     throw InputError(fmt::format("calibrate: metric '{}' is not in {}; the study's metrics are listed in its "
                                  "summary.json",
                                  o.metric, sj));
-  for (const auto& v : found->array("values", sj)) it.values.push_back(v.type == study::Json::Type::number ? v.n : NAN);
-  it.unit = found->string_or("unit", "");
+  for (const study::Json& v : study::array_of(*found, "values", sj)) it.values.push_back(study::as_number(v));
+  it.unit = study::string_or(*found, "unit", "");
   const study::Spread s = study::spread_of(it.values);
   it.mean = s.mean;
   it.sd = s.sd;
@@ -145,7 +144,7 @@ Iterate evaluate(const Options& o, double x, int index) {
   it.n = s.n;
   // the runs' own time (the ensemble's summary): a call that finds them complete from an
   // earlier call reports what they cost, not the second it took to find them
-  it.wall_s = doc.number_or("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  it.wall_s = study::number_or(doc, "wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   say(o, fmt::format("iterate {}: {} = {}: {} = {:.3f} +- {:.3f} (95 % [{:.3f}, {:.3f}], {} seeds), target {}, {}",
                      index, o.key, setting_value(x), o.metric, it.mean, it.sd, it.lo95, it.hi95, it.n, o.target,
                      study::format_duration(it.wall_s)));
@@ -224,28 +223,34 @@ void write_outputs(const Options& o, Result& r) {
                               r.root, r.root, plot::quote(fmt::format("root {:.4f}", r.root)), r.root);
     plot::render(plot::prepare_output(o.out + "/calibration_" + o.metric + ".png"), d, settings, cmd);
   }
-  // summary.json
+  // summary.json: every number in full
   {
-    std::ofstream js(o.out + "/summary.json");
-    js << "{\"study\": " << study::json_quote(o.study) << ", \"metric\": " << study::json_quote(o.metric)
-       << ", \"target\": " << study::json_number(o.target) << ", \"key\": " << study::json_quote(o.key)
-       << ", \"size\": " << study::json_quote(o.size) << ", \"seeds\": " << o.seeds
-       << ", \"tolerance\": " << study::json_number(o.tolerance) << ", \"commit\": " << study::json_quote(commit)
-       << ", \"wall_s\": " << study::json_number(r.wall_s) << ", \"root\": " << study::json_number(r.root)
-       << ", \"root_se\": " << study::json_number(r.root_se) << ", \"slope\": " << study::json_number(r.slope)
-       << ", \"stopped_at\": "
-       << (r.stopped_at >= 0 ? study::json_number(r.iterates[std::size_t(r.stopped_at)].x) : std::string("null"))
-       << ", \"reason\": " << study::json_quote(r.reason) << ",\n \"iterates\": [\n";
-    for (std::size_t k = 0; k < r.iterates.size(); ++k) {
-      const auto& it = r.iterates[k];
-      std::string vals;
-      for (std::size_t j = 0; j < it.values.size(); ++j) vals += (j ? ", " : "") + study::json_number(it.values[j]);
-      js << "  {\"x\": " << study::json_number(it.x) << ", \"mean\": " << study::json_number(it.mean)
-         << ", \"sd\": " << study::json_number(it.sd) << ", \"ci95\": [" << study::json_number(it.lo95) << ", "
-         << study::json_number(it.hi95) << "], \"n\": " << it.n << ", \"values\": [" << vals
-         << "], \"wall_s\": " << study::json_number(it.wall_s) << "}" << (k + 1 < r.iterates.size() ? ",\n" : "\n");
-    }
-    js << " ]}\n";
+    study::Json j = study::Json::object();
+    j["study"] = o.study;
+    j["metric"] = o.metric;
+    j["target"] = o.target;
+    j["key"] = o.key;
+    j["size"] = o.size;
+    j["seeds"] = o.seeds;
+    j["tolerance"] = o.tolerance;
+    j["commit"] = commit;
+    j["wall_s"] = r.wall_s;
+    j["root"] = r.root;
+    j["root_se"] = r.root_se;
+    j["slope"] = r.slope;
+    j["stopped_at"] = r.stopped_at >= 0 ? study::Json(r.iterates[std::size_t(r.stopped_at)].x) : study::Json();
+    j["reason"] = r.reason;
+    study::Json iterates = study::Json::array();
+    for (const auto& it : r.iterates)
+      iterates.push_back(study::Json::object({{"x", it.x},
+                                              {"mean", it.mean},
+                                              {"sd", it.sd},
+                                              {"ci95", study::Json::array({it.lo95, it.hi95})},
+                                              {"n", it.n},
+                                              {"values", it.values},
+                                              {"wall_s", it.wall_s}}));
+    j["iterates"] = std::move(iterates);
+    study::write_json_file(j, o.out + "/summary.json");
   }
   // report.md
   {

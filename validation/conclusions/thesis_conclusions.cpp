@@ -1,7 +1,7 @@
 #include "validation/conclusions/thesis_conclusions.hpp"
 
 #include "core/types.hpp"
-#include "validation/study/json_value.hpp"
+#include "validation/study/json_file.hpp"
 #include "validation/wall/rankine.hpp"
 
 #include <fmt/format.h>
@@ -55,22 +55,22 @@ Summary read(const std::string& path) {
   if (!fs::exists(path)) return s;
   const study::Json d = study::read_json_file(path);
   s.present = true;
-  s.samples = int(d.number_or("samples", 1));
-  for (const auto& x : d.array("metrics", path)) {
+  s.samples = int(study::number_or(d, "samples", 1));
+  for (const study::Json& x : study::array_of(d, "metrics", path)) {
     Num n;
-    const study::Json* v = x.get("value");
-    n.v = v && v->type == study::Json::Type::number ? v->n : NAN;
-    n.sd = x.number_or("sd", NAN);
-    n.n = int(x.number_or("n", 1));
-    if (const study::Json* c = x.get("ci95"); c && c->type == study::Json::Type::array && c->items.size() == 2) {
-      n.lo = c->items[0].type == study::Json::Type::number ? c->items[0].n : NAN;
-      n.hi = c->items[1].type == study::Json::Type::number ? c->items[1].n : NAN;
+    const study::Json* v = study::member(x, "value");
+    n.v = v ? study::as_number(*v) : NAN;
+    n.sd = study::number_or(x, "sd", NAN);
+    n.n = int(study::number_or(x, "n", 1));
+    if (const study::Json* c = study::member(x, "ci95"); c && c->is_array() && c->size() == 2) {
+      n.lo = study::as_number((*c)[0]);
+      n.hi = study::as_number((*c)[1]);
     }
-    s.m[x.string_or("name", "")] = n;
+    s.m[study::string_or(x, "name", "")] = n;
   }
-  for (const auto& c : d.array("checks", path)) {
-    const study::Json* p = c.get("pass");
-    s.checks[c.string_or("name", "")] = p && p->type == study::Json::Type::boolean && p->b;
+  for (const study::Json& c : study::array_of(d, "checks", path)) {
+    const study::Json* p = study::member(c, "pass");
+    s.checks[study::string_or(c, "name", "")] = p && p->is_boolean() && p->get<bool>();
   }
   return s;
 }

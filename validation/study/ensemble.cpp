@@ -3,9 +3,9 @@
 #include "core/types.hpp"
 #include "validation/study/band_figure.hpp"
 #include "validation/study/ensemble_stats.hpp"
-#include "validation/study/json_value.hpp"
+#include "validation/study/json_file.hpp"
 #include "validation/study/report_writer.hpp"
-#include "validation/study/summary_json.hpp"
+#include "validation/study/summary_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -20,14 +20,6 @@ namespace dem2d::study {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-std::string jstr(const std::string& s) { return json_quote(s); }
-std::string jlist(const std::vector<std::string>& v) {
-  std::string o = "[";
-  for (std::size_t k = 0; k < v.size(); ++k) o += (k ? ", " : "") + jstr(v[k]);
-  return o + "]";
-}
 
 struct MetricSpread {
   Metric first;  // name, thesis, unit, note of the first run
@@ -79,7 +71,7 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
                                  "(run them with --run ID, or without --assemble)",
                                  study.name, plan.size(), out));
   std::vector<Report> reps;
-  for (const RunSpec* r : runs) reps.push_back(read_summary_json(r->out + "/summary.json"));
+  for (const RunSpec* r : runs) reps.push_back(read_summary(r->out + "/summary.json"));
   a.pass = true;
   for (const auto& r : reps) a.pass = a.pass && r.passed();
   if (plan.size() == 1) return a;  // one run: its outputs are the study's
@@ -163,37 +155,47 @@ Assembly assemble(const Study& study, const std::vector<RunSpec>& plan, const st
     items.push_back(it);
   }
 
-  // summary.json: report_writer's schema, value = mean, with the spread
+  // summary.json: report_writer's schema, value = mean, with the spread; the mean, the spread
+  // and the samples' values with six significant digits
   {
-    std::ofstream js(out + "/summary.json");
-    if (!js) throw InputError(fmt::format("cannot write '{}'", out + "/summary.json"));
-    js << "{\"study\": " << jstr(study.name) << ", \"size\": " << jstr(r0.size) << ", \"grains\": " << grains
-       << ", \"wall_s\": " << jnum(wall) << ", \"threads\": " << r0.threads << ", \"commit\": " << jstr(commit)
-       << ", \"reading\": " << jstr(reading != "thesis" ? reading : r0.reading) << ", \"settings\": " << jlist(r0.settings)
-       << ", \"headline_only\": " << (r0.headline_only ? "true" : "false")
-       << ",\n \"seeds\": " << plan.size() << ", \"samples\": " << n << ", \"runs\": " << jlist(a.present)
-       << ", \"missing\": " << jlist(a.missing) << ",\n \"metrics\": [\n";
-    for (std::size_t k = 0; k < ms.size(); ++k) {
-      const auto& m = ms[k];
-      std::string vals = "[";
-      for (std::size_t j = 0; j < m.values.size(); ++j) vals += (j ? ", " : "") + jnum(m.values[j]);
-      js << "  {\"name\": " << jstr(m.first.name) << ", \"value\": " << jnum(m.s.mean)
-         << ", \"thesis\": " << jnum(m.first.thesis) << ", \"unit\": " << jstr(m.first.unit)
-         << ", \"note\": " << jstr(m.first.note) << ", \"sd\": " << jnum(m.s.sd) << ", \"ci95\": [" << jnum(m.s.lo)
-         << ", " << jnum(m.s.hi) << "], \"n\": " << m.s.n << ", \"values\": " << vals << "]}"
-         << (k + 1 < ms.size() ? ",\n" : "\n");
+    Json j = Json::object();
+    j["study"] = study.name;
+    j["size"] = r0.size;
+    j["grains"] = grains;
+    j["wall_s"] = six_digits(wall);
+    j["threads"] = r0.threads;
+    j["commit"] = commit;
+    j["reading"] = reading != "thesis" ? reading : r0.reading;
+    j["settings"] = r0.settings;
+    j["headline_only"] = r0.headline_only;
+    j["seeds"] = plan.size();
+    j["samples"] = n;
+    j["runs"] = a.present;
+    j["missing"] = a.missing;
+    Json metrics = Json::array(), checks_j = Json::array(), items_j = Json::array();
+    for (const auto& m : ms) {
+      Json vals = Json::array();
+      for (double v : m.values) vals.push_back(six_digits(v));
+      metrics.push_back(Json::object({{"name", m.first.name},
+                                      {"value", six_digits(m.s.mean)},
+                                      {"thesis", six_digits(m.first.thesis)},
+                                      {"unit", m.first.unit},
+                                      {"note", m.first.note},
+                                      {"sd", six_digits(m.s.sd)},
+                                      {"ci95", Json::array({six_digits(m.s.lo), six_digits(m.s.hi)})},
+                                      {"n", m.s.n},
+                                      {"values", std::move(vals)}}));
     }
-    js << " ],\n \"checks\": [\n";
-    for (std::size_t k = 0; k < checks.size(); ++k)
-      js << "  {\"name\": " << jstr(checks[k].name) << ", \"pass\": " << (checks[k].pass ? "true" : "false")
-         << ", \"asserted\": " << (checks[k].asserted ? "true" : "false") << ", \"detail\": " << jstr(checks[k].detail)
-         << "}" << (k + 1 < checks.size() ? ",\n" : "\n");
-    js << " ],\n \"items\": [\n";
-    for (std::size_t k = 0; k < items.size(); ++k)
-      js << "  {\"id\": " << jstr(items[k].id) << ", \"file\": " << jstr(items[k].file) << ", \"metric\": "
-         << jstr(items[k].metric) << ", \"status\": " << jstr(items[k].status) << ", \"note\": "
-         << jstr(items[k].note) << "}" << (k + 1 < items.size() ? ",\n" : "\n");
-    js << " ],\n \"pass\": " << (a.pass ? "true" : "false") << "}\n";
+    for (const auto& c : checks)
+      checks_j.push_back(Json::object({{"name", c.name}, {"pass", c.pass}, {"asserted", c.asserted}, {"detail", c.detail}}));
+    for (const auto& i : items)
+      items_j.push_back(Json::object({{"id", i.id}, {"file", i.file}, {"metric", i.metric}, {"status", i.status},
+                                      {"note", i.note}}));
+    j["metrics"] = std::move(metrics);
+    j["checks"] = std::move(checks_j);
+    j["items"] = std::move(items_j);
+    j["pass"] = a.pass;
+    write_json_file(j, out + "/summary.json");
   }
 
   // items.tsv: the index rows, at the mean

@@ -1,7 +1,7 @@
 #include "validation/study/report_writer.hpp"
 
 #include "core/types.hpp"
-#include "validation/study/json_value.hpp"
+#include "validation/study/json_file.hpp"
 
 #include <fmt/format.h>
 
@@ -13,10 +13,8 @@ namespace dem2d::study {
 
 namespace {
 
-std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
-// A metric's value in full (json_number: the shortest text that reads back as the same
-// double), so that `dem2d audit --from` compares the bits the study computed.
-std::string jstr(const std::string& s) { return json_quote(s); }
+// A number of items.tsv: six significant digits, null for NaN (thesis_index.cpp reads it back).
+std::string tsv_number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
 // Tabs and newlines would break a row of items.tsv.
 std::string tsv_field(const std::string& s) {
   std::string o;
@@ -118,34 +116,33 @@ std::string reading_line(const std::string& reading, const std::vector<std::stri
                          : std::string());
 }
 
-void write_summary_json(const Report& R, const std::string& path) {
-  std::ofstream js = open_for_writing(path);
-  js << "{\"study\": " << jstr(R.study) << ", \"size\": " << jstr(R.size) << ", \"grains\": " << R.grains
-     << ", \"wall_s\": " << jnum(R.wall_s) << ", \"threads\": " << R.threads << ", \"commit\": " << jstr(R.commit)
-     << ", \"reading\": " << jstr(R.reading) << ", \"settings\": [";
-  for (std::size_t k = 0; k < R.settings.size(); ++k) js << (k ? ", " : "") << jstr(R.settings[k]);
-  js << "], \"headline_only\": " << (R.headline_only ? "true" : "false") << ",\n \"metrics\": [\n";
-  for (std::size_t k = 0; k < R.metrics.size(); ++k) {
-    const Metric& m = R.metrics[k];
-    js << "  {\"name\": " << jstr(m.name) << ", \"value\": " << json_number(m.value) << ", \"thesis\": " << jnum(m.thesis)
-       << ", \"unit\": " << jstr(m.unit) << ", \"note\": " << jstr(m.note) << "}"
-       << (k + 1 < R.metrics.size() ? ",\n" : "\n");
-  }
-  js << " ],\n \"checks\": [\n";
-  for (std::size_t k = 0; k < R.checks.size(); ++k) {
-    const Check& c = R.checks[k];
-    js << "  {\"name\": " << jstr(c.name) << ", \"pass\": " << (c.pass ? "true" : "false")
-       << ", \"asserted\": " << (c.asserted ? "true" : "false") << ", \"detail\": " << jstr(c.detail) << "}"
-       << (k + 1 < R.checks.size() ? ",\n" : "\n");
-  }
-  js << " ],\n \"items\": [\n";
-  for (std::size_t k = 0; k < R.items.size(); ++k) {
-    const Item& i = R.items[k];
-    js << "  {\"id\": " << jstr(i.id) << ", \"file\": " << jstr(i.file) << ", \"metric\": " << jstr(i.metric)
-       << ", \"status\": " << jstr(i.status) << ", \"note\": " << jstr(i.note) << "}"
-       << (k + 1 < R.items.size() ? ",\n" : "\n");
-  }
-  js << " ],\n \"pass\": " << (R.passed() ? "true" : "false") << "}\n";
+void write_summary(const Report& R, const std::string& path) {
+  Json j = Json::object();
+  j["study"] = R.study;
+  j["size"] = R.size;
+  j["grains"] = R.grains;
+  j["wall_s"] = six_digits(R.wall_s);
+  j["threads"] = R.threads;
+  j["commit"] = R.commit;
+  j["reading"] = R.reading;
+  j["settings"] = R.settings;
+  j["headline_only"] = R.headline_only;
+  // A metric's value in full (the shortest text that reads back as the same double), so that
+  // `dem2d audit --from` compares the bits the study computed.
+  Json metrics = Json::array(), checks = Json::array(), items = Json::array();
+  for (const Metric& m : R.metrics)
+    metrics.push_back(Json::object({{"name", m.name}, {"value", m.value}, {"thesis", six_digits(m.thesis)},
+                                    {"unit", m.unit}, {"note", m.note}}));
+  for (const Check& c : R.checks)
+    checks.push_back(Json::object({{"name", c.name}, {"pass", c.pass}, {"asserted", c.asserted}, {"detail", c.detail}}));
+  for (const Item& i : R.items)
+    items.push_back(Json::object({{"id", i.id}, {"file", i.file}, {"metric", i.metric}, {"status", i.status},
+                                  {"note", i.note}}));
+  j["metrics"] = std::move(metrics);
+  j["checks"] = std::move(checks);
+  j["items"] = std::move(items);
+  j["pass"] = R.passed();
+  write_json_file(j, path);
 }
 
 void write_report_md(const Report& R, const std::string& path) {
@@ -221,9 +218,9 @@ void write_items_tsv(const Report& R, const std::string& path) {
   f << "# id\tfile\tvalue\tthesis\tunit\tmetric\tstatus\tnote\twall_s\tcommit\tsize\n";
   for (const auto& i : R.items) {
     const Metric* m = find_metric(R.metrics, i.metric);
-    f << tsv_field(i.id) << '\t' << tsv_field(i.file) << '\t' << (m ? jnum(m->value) : "null") << '\t'
-      << (m ? jnum(m->thesis) : "null") << '\t' << (m ? tsv_field(m->unit) : "") << '\t' << tsv_field(i.metric)
-      << '\t' << tsv_field(i.status) << '\t' << tsv_field(i.note) << '\t' << jnum(R.wall_s) << '\t'
+    f << tsv_field(i.id) << '\t' << tsv_field(i.file) << '\t' << (m ? tsv_number(m->value) : "null") << '\t'
+      << (m ? tsv_number(m->thesis) : "null") << '\t' << (m ? tsv_field(m->unit) : "") << '\t' << tsv_field(i.metric)
+      << '\t' << tsv_field(i.status) << '\t' << tsv_field(i.note) << '\t' << tsv_number(R.wall_s) << '\t'
       << tsv_field(R.commit) << '\t' << tsv_field(R.size) << '\n';
   }
 }

@@ -11,7 +11,7 @@
 
 namespace dem2d::study {
 
-void write_summary_json(const Report& r, const std::string& path);
+void write_summary(const Report& r, const std::string& path);
 void write_report_md(const Report& r, const std::string& path);
 // The study's rows of the thesis index, read back by thesis_index.cpp (tab-separated: id,
 // file, value, thesis, unit, status, note, wall_s).

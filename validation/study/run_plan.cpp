@@ -3,13 +3,14 @@
 #include "core/fnv1a.hpp"
 #include "core/types.hpp"
 #include "validation/study/commit_stamp.hpp"
+#include "validation/study/json_file.hpp"
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-#include <sstream>
+#include <optional>
 
 namespace dem2d::study {
 
@@ -17,14 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
+// The manifest's lines keep their layout ("kind": "run", one object a line), which scripts
+// read with sed and grep (tools/slurm/reproduce.sh); their strings are quoted by nlohmann.
+std::string quoted(const std::string& s) { return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string list_json(const std::vector<std::string>& v) {
   std::string o = "[";
@@ -32,28 +28,32 @@ std::string list_json(const std::vector<std::string>& v) {
   return o + "]";
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) return "";
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-std::string field(const std::string& text, const std::string& key) {
-  const std::regex re("\"" + key + "\": \"?([^\",}]*)\"?");
-  std::smatch m;
-  return std::regex_search(text, m, re) ? m[1].str() : std::string("\x01");  // \x01: absent
-}
-
 const char* stamp_name = "run.json";
 
+// A run's stamp; nullopt when there is none or it cannot be read (the run is then not complete).
+std::optional<Json> read_stamp(const RunSpec& r) {
+  const std::string path = r.out + "/" + stamp_name;
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    return read_json_file(path);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<std::string> stamp_string(const Json& s, const char* key) {
+  const Json* v = member(s, key);
+  return v && v->is_string() ? std::optional<std::string>(v->get<std::string>()) : std::nullopt;
+}
+
 bool stamp_matches(const RunSpec& r, const std::string* key) {
-  const std::string s = slurp(r.out + "/" + stamp_name);
-  if (s.empty()) return false;
-  if (field(s, "id") != r.id || field(s, "size") != r.size || field(s, "seed") != std::to_string(r.seed))
+  const std::optional<Json> s = read_stamp(r);
+  if (!s) return false;
+  const Json* seed = member(*s, "seed");
+  if (stamp_string(*s, "id") != r.id || stamp_string(*s, "size") != r.size || !seed || !seed->is_number_unsigned() ||
+      seed->get<unsigned long>() != r.seed)
     return false;
-  if (key && field(s, "key") != *key) return false;
+  if (key && stamp_string(*s, "key") != *key) return false;
   for (const auto& f : run_outputs())
     if (!fs::exists(r.out + "/" + f)) return false;
   return true;
@@ -121,7 +121,11 @@ std::string run_key() {
 
 bool run_complete(const RunSpec& r, const std::string& key) { return stamp_matches(r, &key); }
 bool run_present(const RunSpec& r) { return stamp_matches(r, nullptr); }
-bool stamped_pass(const RunSpec& r) { return field(slurp(r.out + "/" + stamp_name), "pass") == "true"; }
+bool stamped_pass(const RunSpec& r) {
+  const std::optional<Json> s = read_stamp(r);
+  const Json* pass = s ? member(*s, "pass") : nullptr;
+  return pass && pass->is_boolean() && pass->get<bool>();
+}
 
 Report execute_run(const Study& s, const RunSpec& r, const Options& base, const std::string& key) {
   fs::create_directories(r.out);
@@ -132,14 +136,10 @@ Report execute_run(const Study& s, const RunSpec& r, const Options& base, const 
   o.seed = r.seed;
   Report rep = run_study(s, o);
   const std::string tmp = r.out + "/" + stamp_name + ".partial";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw InputError(fmt::format("cannot write '{}'", tmp));
-    f << fmt::format("{{\"id\": {}, \"study\": {}, \"size\": {}, \"seed\": {}, \"key\": {}, \"pass\": {}, "
-                     "\"wall_s\": {:.3f}}}\n",
-                     quoted(r.id), quoted(r.study), quoted(r.size), r.seed, quoted(key),
-                     rep.passed() ? "true" : "false", rep.wall_s);
-  }
+  Json stamp = Json::object({{"id", r.id}, {"study", r.study}, {"size", r.size}, {"seed", r.seed}, {"key", key},
+                             {"pass", rep.passed()}});
+  stamp["wall_s"] = std::strtod(fmt::format("{:.3f}", rep.wall_s).c_str(), nullptr);  // to the millisecond
+  write_json_file(stamp, tmp);
   fs::rename(tmp, r.out + "/" + stamp_name);
   return rep;
 }

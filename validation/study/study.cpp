@@ -43,7 +43,7 @@ Report run_study(const Study& s, const Options& o) {
   r.headline_only = o.headline_only;
   if (s.draw) s.draw(o, r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_summary_json(r, o.out + "/summary.json");
+  write_summary(r, o.out + "/summary.json");
   write_report_md(r, o.out + "/report.md");
   write_items_tsv(r, o.out + "/items.tsv");
   for (const auto& c : r.checks)

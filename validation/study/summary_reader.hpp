@@ -1,7 +1,8 @@
-// A metric of another study, read back from its summary.json (report_writer.hpp's schema):
-// the oedometer takes phi_peak of the biaxial study, the retaining wall phi_peak and phi_c,
-// the stress-path study the biaxial q peaks and the wall's measured K_a and K_p. Looked for
-// beside the caller's report folder first (<out>/../<study>/summary.json), then in
+// A study's summary.json read back (report_writer.hpp writes it): as a whole Report, what the
+// assembly of an ensemble (ensemble.hpp) averages; or one metric of another study: the
+// oedometer takes phi_peak of the biaxial study, the retaining wall phi_peak and phi_c, the
+// stress-path study the biaxial q peaks and the wall's measured K_a and K_p. Such a metric is
+// looked for beside the caller's report folder first (<out>/../<study>/summary.json), then in
 // reports/<study>/ of the source tree. The other study's folder may hold an ensemble
 // (ensemble.hpp): its value is then the mean over the samples, or the first sample's own.
 #pragma once
@@ -11,6 +12,12 @@
 #include <string>
 
 namespace dem2d::study {
+
+// The study's Report as written: study, size, commit, grains, wall_s, threads, metrics, checks
+// and items (its Text is not in summary.json); null numbers are NaN. Throws InputError naming
+// the file and what is wrong when it is not such a summary.
+Report read_summary(const std::string& path);
+Report parse_summary(const std::string& text, const std::string& source);
 
 struct ForeignMetric {
   double value = 0;
