@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <omp.h>
 #include <sys/resource.h>
 #if __has_include(<valgrind/callgrind.h>)
@@ -117,14 +118,16 @@ void add_bench(CLI::App& app) {
     const double ns = wall * 1e9 / (n * double(a->steps));
     const double cpp = 2.0 * double(w.count_contacts()) / n;
     const double rss_mb = double(ru.ru_maxrss) / 1024.0;
-    if (a->json)
-      fmt::print("{{\"ns_per_particle_step\": {:.4f}, \"contacts_per_particle\": {:.4f}, \"rebuilds\": {}, "
-                 "\"threads\": {}, \"peak_rss_mb\": {:.1f}, \"n\": {}, \"steps\": {}, \"model\": \"{}\", "
-                 "\"wall_contacts\": {}, \"pairs_per_particle\": {:.4f}, \"mass\": \"{}\", \"state_hash\": \"{:016x}\", \"simd_width\": {}, "
-                 "\"reach\": {}, \"order\": \"{}\"}}\n",
-                 ns, cpp, w.rebuilds - rebuilds0, a->threads, rss_mb, w.n_grains(), a->steps, a->model,
-                 w.count_wall_contacts(), double(w.pairs.size()) / n, sphere ? "sphere" : "disk", state_hash(w), simd_width,
-                 w.by_grain.reach, a->order);
+    if (a->json) {
+      const nlohmann::ordered_json j = {
+          {"ns_per_particle_step", ns}, {"contacts_per_particle", cpp}, {"rebuilds", w.rebuilds - rebuilds0},
+          {"threads", a->threads}, {"peak_rss_mb", rss_mb}, {"n", w.n_grains()}, {"steps", a->steps},
+          {"model", a->model}, {"wall_contacts", w.count_wall_contacts()},
+          {"pairs_per_particle", double(w.pairs.size()) / n}, {"mass", sphere ? "sphere" : "disk"},
+          {"state_hash", fmt::format("{:016x}", state_hash(w))}, {"simd_width", simd_width},
+          {"reach", w.by_grain.reach}, {"order", a->order}};
+      fmt::print("{}\n", j.dump());
+    }
     else
       fmt::print("{} grains, {} steps, model {}, {} thread(s): {:.2f} ns per particle-step; {:.3f} contacts and "
                  "{:.3f} candidate pairs per particle; {} rebuilds; peak RSS {:.1f} MB ({:.0f} bytes per grain); "

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <map>
 
@@ -36,32 +37,19 @@ struct Row {
   verify::Result r;
 };
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
-}
-
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  return fmt::format("{:.10g}", v);
-}
+// null for a value that is not finite (JSON has no nan or inf)
+nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
 void write_summary(const std::string& dir, const std::vector<Row>& rows) {
-  std::ofstream js(dir + "/summary.json");
-  js << "{\"cases\": [\n";
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const auto& r = rows[k].r;
-    js << fmt::format("  {{\"case\": \"{}\", \"quantity\": \"{}\", \"dt\": {}, \"dt_factor\": {}, \"value\": {}, "
-                      "\"reference\": {}, \"rel_error\": {}, \"tolerance\": {}, \"wall_s\": {}, \"pass\": {}}}{}\n",
-                      rows[k].case_name, json_escape(r.quantity), num(r.dt), num(rows[k].factor), num(r.value),
-                      num(r.reference), num(r.error), num(r.tolerance), num(r.wall_s), r.pass ? "true" : "false",
-                      k + 1 < rows.size() ? "," : "");
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const auto& row : rows) {
+    const auto& r = row.r;
+    cases.push_back({{"case", row.case_name}, {"quantity", r.quantity}, {"dt", num(r.dt)}, {"dt_factor", num(row.factor)},
+                     {"value", num(r.value)}, {"reference", num(r.reference)}, {"rel_error", num(r.error)},
+                     {"tolerance", num(r.tolerance)}, {"wall_s", num(r.wall_s)}, {"pass", r.pass}});
   }
-  js << "]}\n";
+  std::ofstream js(dir + "/summary.json");
+  js << nlohmann::ordered_json{{"cases", cases}}.dump(2) << "\n";
 }
 
 // Observed order p from the least-squares slope of log(error) against log(dt), per quantity,
