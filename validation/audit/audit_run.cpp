@@ -21,13 +21,7 @@
 
 namespace dem2d::audit {
 
-using study::array_of;
 using study::Json;
-using study::member;
-using study::number_of;
-using study::number_or;
-using study::read_json_file;
-using study::string_of;
 using study::string_or;
 
 namespace fs = std::filesystem;
@@ -221,10 +215,10 @@ namespace {
 
 std::vector<study::Metric> summary_metrics(const Json& j, const std::string& path) {
   std::vector<study::Metric> ms;
-  for (const Json& m : array_of(j, "metrics", path)) {
+  for (const Json& m : study::array_of(j, "metrics", path)) {
     study::Metric x;
-    x.name = string_of(m, "name", path);
-    x.value = number_of(m, "value", path);
+    x.name = study::string_of(m, "name", path);
+    x.value = study::number_of(m, "value", path);
     x.unit = string_or(m, "unit", "");
     x.note = string_or(m, "note", "");
     ms.push_back(x);
@@ -244,39 +238,39 @@ ScopeRun read_study_outputs(const AuditOptions& o, const study::Study& st) {
   s.study = &st;
   s.run_dir = o.from + "/" + st.name;
   if (!fs::exists(s.run_dir + "/summary.json") && fs::exists(o.from + "/summary.json") &&
-      string_or(read_json_file(o.from + "/summary.json"), "study", "") == st.name)
+      string_or(study::read_json_file(o.from + "/summary.json"), "study", "") == st.name)
     s.run_dir = o.from;
   std::string path = s.run_dir + "/summary.json";
   if (!fs::exists(path)) throw InputError(fmt::format("audit --from {}: no {}; run `dem2d reproduce {} --size {} --out {}` first",
                                                       o.from, path, st.name, o.size, s.run_dir));
-  Json j = read_json_file(path);
-  const std::string size = string_of(j, "size", path);
+  Json j = study::read_json_file(path);
+  const std::string size = study::string_of(j, "size", path);
   if (size != o.size)
     throw InputError(fmt::format("audit --from {}: {} is of size {}; expected {} (--size)", o.from, path, size, o.size));
   // an ensemble: the spread of each metric, then the first sample's own outputs
   std::map<std::string, std::pair<double, int>> spread;
   std::string ensemble;
-  if (const Json* runs = member(j, "runs"); runs && number_or(j, "samples", 1) >= 2) {
-    for (const Json& m : array_of(j, "metrics", path))
-      spread[string_of(m, "name", path)] = {number_or(m, "sd", study::no_value), int(number_or(m, "n", 0))};
+  if (const Json* runs = study::member(j, "runs"); runs && study::number_or(j, "samples", 1) >= 2) {
+    for (const Json& m : study::array_of(j, "metrics", path))
+      spread[study::string_of(m, "name", path)] = {study::number_or(m, "sd", study::no_value), int(study::number_or(m, "n", 0))};
     const std::string first = runs->is_array() && !runs->empty() ? study::as_string(runs->front()) : "";
     const std::string folder = s.run_dir + "/" + first.substr(first.find('/') + 1);
     if (first.empty() || !fs::exists(folder + "/summary.json"))
       throw InputError(fmt::format("audit --from {}: the ensemble in {} names its first run '{}' but {}/summary.json "
                                    "is not there", o.from, s.run_dir, first, folder));
     ensemble = fmt::format("dem2d reproduce {} --size {} --seeds {}, at {}", st.name, size,
-                           int(number_or(j, "seeds", 0)), string_or(j, "commit", "unknown"));
+                           int(study::number_or(j, "seeds", 0)), string_or(j, "commit", "unknown"));
     s.run_dir = folder;
     path = folder + "/summary.json";
-    j = read_json_file(path);
+    j = study::read_json_file(path);
   }
   s.commit = string_or(j, "commit", "unknown");
-  s.wall_s = number_or(j, "wall_s", 0);
+  s.wall_s = study::number_or(j, "wall_s", 0);
   auto is_true = [](const Json* v) { return v->is_boolean() && v->get<bool>(); };
-  if (const Json* cs = member(j, "checks"); cs && cs->is_array())
+  if (const Json* cs = study::member(j, "checks"); cs && cs->is_array())
     for (const Json& c : *cs) {
-      const Json* pass = member(c, "pass");
-      const Json* asserted = member(c, "asserted");
+      const Json* pass = study::member(c, "pass");
+      const Json* asserted = study::member(c, "asserted");
       if (pass && !is_true(pass) && (!asserted || is_true(asserted))) s.failed_checks.push_back(string_or(c, "name", "?"));
     }
   s.now = study_quantities(summary_metrics(j, path));
