@@ -28,12 +28,12 @@ install(FILES ${CMAKE_SOURCE_DIR}/README.md ${DEM2D_DOCS} DESTINATION ${DEM2D_IN
   COMPONENT runtime)
 
 # The engine. Headers keep the tree's include paths ("world/step.hpp") under include/dem2d/;
-# the command line and the benchmark are the program's own, not the engine's.
+# the command line and the benchmark (app/) are the program's own, not the engine's.
 set_target_properties(dem2d_engine PROPERTIES EXPORT_NAME dem2d OUTPUT_NAME dem2d)
 install(TARGETS dem2d_engine EXPORT dem2dTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dem2d
-  COMPONENT dev FILES_MATCHING PATTERN "*.hpp" PATTERN "cli" EXCLUDE PATTERN "bench" EXCLUDE)
+  COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_SOURCE_DIR}/app/aligned_heap.cpp DESTINATION ${DEM2D_INSTALL_DATADIR}/src
   COMPONENT dev)
 install(EXPORT dem2dTargets NAMESPACE dem2d:: DESTINATION ${DEM2D_INSTALL_CMAKEDIR} COMPONENT dev)

@@ -3,6 +3,7 @@
 // the side walls hold up part of it (Janssen's effect in a silo); at rest the walls together
 // carry the whole weight, which the study prints alongside as a check of equilibrium.
 //   own_study [steps]
+#include "core/build_info.hpp"
 #include "measure/wall_pressure.hpp"
 #include "scene/scene.hpp"
 #include "world/build_world.hpp"
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
     carried[k] = -load.force.y();  // the grains push the walls down
   }
   const double walls = carried[0] + carried[1] + carried[2];
-  std::printf("engine %s %s\n", DEM2D_VERSION, DEM2D_GIT_COMMIT);
+  std::printf("engine %s %s\n", dem2d::build_version(), dem2d::build_commit());
   std::printf("grains %zu\n", w.g.r.size());
   std::printf("steps %lld\n", steps);
   std::printf("time_s %.6g\n", w.t);

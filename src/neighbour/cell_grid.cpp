@@ -14,6 +14,7 @@ void CellGrid::bin(const Grains& g, double skin) {
     rmax = std::max(rmax, g.r[k]);
   }
   h_ = 2.0 * rmax + skin;
+  h_min_ = h_;
   auto too_many = [&](double x0, double x1, double y0, double y1) {
     return ((x1 - x0) / h_ + 1) * ((y1 - y0) / h_ + 1) > 4.0 * double(n) + 16.0;
   };
@@ -74,6 +75,13 @@ void CellGrid::find_pairs(const Grains& g, double skin, PairList& out) {
   out.clear();
   if (g.size() < 2) return;
   bin(g, skin);
+  // A dense grid that had to grow its cells to stay within its cell budget would put many
+  // grains in a cell and make the search quadratic: list the occupied cells instead.
+  sparse_ = h_ > h_min_;
+  if (sparse_) {
+    find_pairs_sparse(g, skin, out);
+    return;
+  }
   const double* x = x_.data(); const double* y = y_.data(); const double* r = r_.data();
   const index_t* id = id_.data();
   // Half stencil: same cell (later slots), then E, NW, N, NE.
@@ -98,6 +106,48 @@ void CellGrid::find_pairs(const Grains& g, double skin, PairList& out) {
         }
       }
     }
+  out.sort();
+}
+
+void CellGrid::find_pairs_sparse(const Grains& g, double skin, PairList& out) {
+  const std::size_t n = g.size();
+  const double h = h_min_;
+  // cell coordinates as 64-bit integers; a coordinate past +-2^60 cells is clamped (such a
+  // grain has no neighbour a double could resolve anyway)
+  const double lim = 1.15e18;
+  auto cell = [&](double v) { return (long long)std::floor(std::clamp(v / h, -lim, lim)); };
+  occ_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) occ_[k] = {cell(g.y[k]), cell(g.x[k]), index_t(k)};
+  std::sort(occ_.begin(), occ_.end(), [](const Occupant& a, const Occupant& b) {
+    return a.cy != b.cy ? a.cy < b.cy : a.cx != b.cx ? a.cx < b.cx : a.k < b.k;
+  });
+  // the slots [first, last) of the cell (cy, cx), or an empty range
+  auto range = [&](long long cy, long long cx) {
+    auto lo = std::lower_bound(occ_.begin(), occ_.end(), Occupant{cy, cx, 0}, [](const Occupant& a, const Occupant& b) {
+      return a.cy != b.cy ? a.cy < b.cy : a.cx < b.cx;
+    });
+    auto hi = lo;
+    while (hi != occ_.end() && hi->cy == cy && hi->cx == cx) ++hi;
+    return std::make_pair(lo, hi);
+  };
+  auto test = [&](index_t a, index_t b) {
+    const double dx = g.x[b] - g.x[a], dy = g.y[b] - g.y[a];
+    const double reach = g.r[a] + g.r[b] + skin;
+    if (dx * dx + dy * dy < reach * reach) out.push(std::min(a, b), std::max(a, b));
+  };
+  static const int sx[4] = {1, -1, 0, 1}, sy[4] = {0, 1, 1, 1};  // half the stencil, as the dense grid
+  for (auto c0 = occ_.begin(); c0 != occ_.end();) {
+    auto c1 = c0;
+    while (c1 != occ_.end() && c1->cy == c0->cy && c1->cx == c0->cx) ++c1;
+    decltype(range(0, 0)) nb[4];
+    for (int s = 0; s < 4; ++s) nb[s] = range(c0->cy + sy[s], c0->cx + sx[s]);
+    for (auto a = c0; a != c1; ++a) {
+      for (auto b = a + 1; b != c1; ++b) test(a->k, b->k);
+      for (int s = 0; s < 4; ++s)
+        for (auto b = nb[s].first; b != nb[s].second; ++b) test(a->k, b->k);
+    }
+    c0 = c1;
+  }
   out.sort();
 }
 

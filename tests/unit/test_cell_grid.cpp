@@ -59,4 +59,30 @@ BOOST_AUTO_TEST_CASE(cell_grid_finds_the_direct_methods_pairs_with_grains_thrown
   }
 }
 
+// Grains falling out of a retaining-wall box under gravity spread without bound: here 2 % of
+// the pile (more than the 0.1 % the quantile trim leaves out) strung out over kilometres, two
+// of them touching. The dense grid would have to grow its cells over the empty space; the
+// search switches to the sparse grid and still finds exactly the direct method's pairs.
+BOOST_AUTO_TEST_CASE(cell_grid_finds_the_direct_methods_pairs_when_many_grains_have_fallen_far) {
+  Grains g = pile(2500, 3);
+  const double skin = 0.1e-3;
+  for (std::size_t k = 0; k < 50; ++k) {
+    g.x[40 * k] = 0.01 * double(k);
+    g.y[40 * k] = -20.0 * double(k + 1) * double(k + 1);  // up to 52 km below
+  }
+  g.x[41] = g.x[40] + g.r[40] + g.r[41] - 1e-6;  // a pair among the fallen grains
+  g.y[41] = g.y[40];
+  PairList ref, got;
+  CellGrid grid;
+  find_pairs_all(g, skin, ref);
+  grid.find_pairs(g, skin, got);
+  BOOST_TEST(grid.sparse());
+  BOOST_TEST(ref.size() > 2500u);
+  BOOST_TEST(same_pairs(ref, got));
+  // the pile alone keeps the dense grid
+  Grains p = pile(2500, 3);
+  grid.find_pairs(p, skin, got);
+  BOOST_TEST(!grid.sparse());
+}
+
 BOOST_AUTO_TEST_SUITE_END()
