@@ -75,9 +75,11 @@ void CellGrid::find_pairs(const Grains& g, double skin, PairList& out) {
   out.clear();
   if (g.size() < 2) return;
   bin(g, skin);
-  // A dense grid that had to grow its cells to stay within its cell budget would put many
-  // grains in a cell and make the search quadratic: list the occupied cells instead.
-  sparse_ = h_ > h_min_;
+  // A dense grid that had to grow its cells far to stay within its cell budget would put many
+  // grains in a cell and make the search quadratic: list the occupied cells instead. One or two
+  // doublings (a packed pile in a box with room above it, like the benchmark's) stay dense:
+  // the counting sort of the dense grid is the faster of the two there.
+  sparse_ = h_ > 4.0 * h_min_;
   if (sparse_) {
     find_pairs_sparse(g, skin, out);
     return;

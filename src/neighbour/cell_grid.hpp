@@ -2,8 +2,9 @@
 // so a grain's candidates lie in its own and the 8 surrounding cells; half of the stencil is
 // scanned so each pair is found once. The grid is rebuilt with the pair list; its bounds
 // follow the grains, so grains may go anywhere. When the grains spread so far that a dense
-// grid of such cells would need more than 4 n + 16 of them (many grains fallen far from a
-// pile), the search keeps the cell size and lists only the occupied cells, sorted (a sparse
+// grid of such cells would need more than 4 n + 16 of them and growing the cells would
+// make them 8 times as wide or more (many grains fallen far from a pile), the search keeps the
+// cell size and lists only the occupied cells, sorted (a sparse
 // grid): its cost is n log n whatever the extent. Both find every pair within reach, and the
 // list is sorted at the end, so the pairs and the bits are the same either way.
 #pragma once
